@@ -6,3 +6,8 @@ rgif_test(bench.solverCostQuick solverCostQuick.sh TIMEOUT 300 LABELS bench quic
 # Cost growth benchmark (bench/costGrowth/run): the quick mode runs and
 # writes its table, CSV, plot and a finite exponent
 rgif_test(bench.costGrowthQuick costGrowthQuick.sh TIMEOUT 300 LABELS bench quick)
+
+# Accuracy-cost benchmark of the drum's settings (bench/drumFrontier/run):
+# the quick mode runs; errors, the thesis' proxy and the Pareto front are
+# checked against a recomputation from its CSV
+rgif_test(bench.drumFrontierQuick drumFrontierQuick.sh TIMEOUT 300 LABELS bench quick PROCESSORS 2)
