@@ -88,11 +88,19 @@ def main():
             if p.shape[1] > 11:
                 # away from the cylinder wall (two cells), where the
                 # zero-gradient wall values enter the least-squares gradient
-                inner = np.hypot(p[:, 1], p[:, 2]) < 0.1 - 2 * 0.05 / 13
+                # and in the grains (alpha >= alphaBed 0.9): above, in the
+                # air and the diffuse surface, I is written as nan
+                inner = (np.hypot(p[:, 1], p[:, 2]) < 0.1 - 2 * 0.05 / 13) \
+                    & (p[:, 10] >= 0.9)
                 check("t=%s %s profile max |I - (0.1 + 5 d)| (%d samples)"
                       % (tname, where, inner.sum()),
                       np.max(np.abs(p[inner, 11] - (0.1 + 5 * p[inner, 0]))),
                       0, 1e-9)
+                air = p[:, 10] < 0.9
+                check("t=%s %s profile: finite I where alpha < 0.9 (of %d)"
+                      % (tname, where, air.sum()),
+                      np.isfinite(p[air, 11]).sum() if air.any() else 1,
+                      0, 0)
             if float(tname) == max(float(t) for t in times):
                 x = p[:, 1:4]
                 u = p[:, 4:7]

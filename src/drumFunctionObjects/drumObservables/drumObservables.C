@@ -776,7 +776,16 @@ void Foam::functionObjects::drumObservables::calcLayers(const scalar t)
                 res.alpha.append(aS[k]/found[k]);
                 if (IPtr)
                 {
-                    res.I.append(iS[k]/found[k]);
+                    // I = d gammaDot/sqrt(p/rho_p) is a property of the
+                    // grains: in the air and the diffuse surface, where p
+                    // -> 0, the model's capped value (up to 1e300) says
+                    // nothing, so it is written as nan
+                    res.I.append
+                    (
+                        res.alpha.last() >= alphaBed_
+                      ? iS[k]/found[k]
+                      : NaN
+                    );
                 }
             }
         }

@@ -117,7 +117,8 @@ Description
         layers (lab, relative to the axis), sorted by s
       - profile_centre.xy, profile_wall.xy: along the normal line, d (depth
         below the surface), x y z (lab), u_lab (3), u_t, u_n, |u_lab|,
-        alpha, and I when the field inertialNumber exists
+        alpha, and I when the field inertialNumber exists (nan where
+        alpha < alphaBed: I is undefined in the air and the surface layer)
       - zProfile.dat: per layer z, theta, h, u_mid, mean surface u_z
     - summary (JSON), at every write and at the end: the mean and standard
       deviation of the history columns over the last averageWindow
