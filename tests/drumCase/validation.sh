@@ -43,6 +43,23 @@ expectError --mu-2 --mu-s 0.5 --mu-2 0.4
 expectError --phi --phi 1.5
 # the packaged interFoam has no rotating frame
 expectError --rpm --solver interFoam --rpm 5
+# numerical settings (the presets and the options the benchmarks vary)
+expectError --preset --preset fast
+expectError --max-co --max-co 0
+expectError --max-alpha-co --max-alpha-co -1
+expectError --max-delta-t --max-delta-t 0
+expectError --n-outer --n-outer 0
+expectError --outer-tolerance --outer-tolerance 0
+expectError --outer-tolerance --outer-tolerance 1
+expectError --n-correctors --n-correctors 0
+expectError --n-alpha-corr --n-alpha-corr 0
+expectError --n-alpha-subcycles --n-alpha-subcycles 0
+expectError --n-limiter-iter --n-limiter-iter 0
+expectError --p-rel-tol --p-rel-tol 1
+expectError --p-rel-tol --p-rel-tol -0.1
+expectError --gamg-coarsest --p-solver GAMG --gamg-coarsest 0
+expectError --gamg-smoother --p-solver PCG --gamg-smoother DIC
+expectError --gamg-coarsest --gamg-coarsest 5
 
 # The Froude number outside the rolling regime warns, but writes the case
 rm -rf fast
