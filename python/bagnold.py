@@ -6,9 +6,17 @@ section 7) and the comparison of a computed profile with it.
     u(y) = (2/3) (I / d) sqrt(phi g cos(theta)) (H^1.5 - (H - y)^1.5)
 
 phi = rho_grain / rho_p. Steady flow exists only for mu_s < tan(theta) < mu_2.
+
+Also the runs of an inclined-plane case at another resolution or time step
+(write_case, run_case, case_error), shared by the tutorial's
+convergenceStudy and bench/inclinedPlaneFrontier.
 """
 import math
 import os
+import re
+import shutil
+import subprocess
+import time
 
 import numpy as np
 
@@ -53,6 +61,9 @@ def compare(layer, y, u):
     us_exact = layer.surface_velocity()
     return {
         "L2": l2,
+        # the largest deviation of a cell height, relative to the surface
+        # velocity (relative to the local one it is dominated by the wall)
+        "max": float(np.max(np.abs(u[inside] - ue))/us_exact),
         "surface": u_top,
         "surfaceExact": us_exact,
         "surfaceError": (u_top - us_exact)/us_exact,
@@ -83,3 +94,69 @@ def profile(case, time):
     C = read_internal_field(os.path.join(case, time, "C"))
     U = read_internal_field(os.path.join(case, time, "U"), len(C))
     return C[:, 1], U[:, 0]
+
+
+# ---- runs of an inclined-plane case -----------------------------------------
+
+def write_case(source, case, n_layer, controls=(), coeffs=()):
+    """Copy the inclined-plane case `source` (0.orig, constant, system; no
+    mesh) to `case` with n_layer cells across the layer and the air scaled
+    alike (nAir = n_layer airFraction), controlDict entries `controls` and
+    coefficients of the grains' viscosity model `coeffs` set (pairs of
+    name, value)."""
+    shutil.rmtree(case, ignore_errors=True)
+    os.makedirs(case)
+    for part in ("0.orig", "constant", "system"):
+        shutil.copytree(os.path.join(source, part), os.path.join(case, part))
+    shutil.copytree(os.path.join(source, "0.orig"), os.path.join(case, "0"))
+    shutil.rmtree(os.path.join(case, "constant", "polyMesh"), ignore_errors=True)
+    frac = foamCase.scalar(case, "system/caseParameters", "airFraction")
+    sets = [("system/caseParameters", "nLayer", n_layer),
+            ("system/caseParameters", "nAir", max(1, round(n_layer*frac)))]
+    sets += [("system/controlDict", k, v) for k, v in controls]
+    if coeffs:
+        tp = "constant/transportProperties"
+        phase = foamCase.entry(case, tp, "phases").strip("()").split()[0]
+        model = foamCase.entry(case, tp, f"{phase}/transportModel")
+        sets += [(tp, f"{phase}/{model}Coeffs/{k}", v) for k, v in coeffs]
+    for path, key, value in sets:
+        subprocess.run(["foamDictionary", "-entry", key, "-set", str(value),
+                        os.path.join(case, path)], check=True, capture_output=True)
+
+
+def run_app(case, *cmd):
+    """Run an OpenFOAM application on the case, output to log.<app>."""
+    log = os.path.join(case, "log." + os.path.basename(cmd[0]))
+    with open(log, "w") as f:
+        r = subprocess.run(list(cmd) + ["-case", case], stdout=f,
+                           stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed in {case} (see {log})")
+    return log
+
+
+def run_case(case):
+    """Mesh, fill, solve and write the cell centres of the latest time.
+    Returns the latest time (name), the solver's wall time (s, measured
+    around it) and its CPU time (the last ExecutionTime of its log)."""
+    run_app(case, "blockMesh")
+    run_app(case, "setFields")
+    app = foamCase.entry(case, "system/controlDict", "application")
+    start = time.time()
+    log = run_app(case, app)
+    wall = time.time() - start
+    cpu = float("nan")
+    for line in open(log):
+        m = re.match(r"^ExecutionTime = (\S+) s", line)
+        if m:
+            cpu = float(m.group(1))
+    latest = foamCase.time_dirs(case)[-1]
+    run_app(case, "postProcess", "-func", "writeCellCentres", "-time", latest)
+    return latest, wall, cpu
+
+
+def case_error(case, time_name):
+    """compare() of the case's profile at a time with its exact layer."""
+    layer, _, _ = layer_of(case)
+    y, u = profile(case, time_name)
+    return compare(layer, y, u)

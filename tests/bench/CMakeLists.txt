@@ -16,3 +16,13 @@ rgif_test(bench.drumFrontierQuick drumFrontierQuick.sh TIMEOUT 300 LABELS bench 
 # three stable cases (ok, bounded alpha, no drift) and a fixed 0.2 s step
 # that must stop with the maxCoAbort guard's message (failed-clearly)
 rgif_test(bench.stabilityStressQuick stabilityStressQuick.sh TIMEOUT 300 LABELS bench quick)
+
+# Parallel scaling benchmark (bench/parallelScaling/run): the quick mode runs
+# serial, metis 2 and scotch 2: the observables agree, the decompositions'
+# processor faces grow with N
+rgif_test(bench.parallelScalingQuick parallelScalingQuick.sh TIMEOUT 300 LABELS bench quick PROCESSORS 2)
+
+# Accuracy-cost frontier of the inclined plane (bench/inclinedPlaneFrontier/
+# run): the quick mode's error falls with the resolution and its Pareto
+# front is the non-dominated set
+rgif_test(bench.inclinedPlaneFrontierQuick inclinedPlaneFrontierQuick.sh TIMEOUT 300 LABELS bench quick)
