@@ -13,7 +13,6 @@ convergenceStudy and bench/inclinedPlaneFrontier.
 """
 import math
 import os
-import re
 import shutil
 import subprocess
 import time
@@ -21,6 +20,7 @@ import time
 import numpy as np
 
 import foamCase
+import solverLog
 from foamFields import read_internal_field
 
 
@@ -145,11 +145,8 @@ def run_case(case):
     start = time.time()
     log = run_app(case, app)
     wall = time.time() - start
-    cpu = float("nan")
-    for line in open(log):
-        m = re.match(r"^ExecutionTime = (\S+) s", line)
-        if m:
-            cpu = float(m.group(1))
+    done = solverLog.steps(log)
+    cpu = done[-1].cpu if done else float("nan")
     latest = foamCase.time_dirs(case)[-1]
     run_app(case, "postProcess", "-func", "writeCellCentres", "-time", latest)
     return latest, wall, cpu
