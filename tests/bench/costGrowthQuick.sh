@@ -7,13 +7,8 @@
 # criterion).
 . "$RGIF_TESTS/testFunctions"
 
-runLogged log.costGrowth "$RGIF_PROJECT_DIR/bench/costGrowth/run" --quick \
-    --work "$PWD/work" --out "$PWD/out"
-cat log.costGrowth
-for f in costGrowth.txt costGrowth.csv costGrowth.png
-do
-    [ -s "out/$f" ] || fail "bench/costGrowth/run --quick wrote no out/$f"
-done
+runBenchQuick costGrowth
+requireOutputs costGrowth.txt costGrowth.csv costGrowth.png
 rows=$(($(wc -l < out/costGrowth.csv) - 1))
 [ "$rows" -eq 3 ] || fail "costGrowth.csv has $rows rows, expected 3"
 awk -F, 'NR > 1 { if (!($5 > 0 && $6 > 0) || $2 <= prev) bad = 1; prev = $2 }

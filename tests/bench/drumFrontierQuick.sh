@@ -13,13 +13,8 @@
 # (A smoke test of the script: timings on a shared machine decide nothing.)
 . "$RGIF_TESTS/testFunctions"
 
-runLogged log.drumFrontier "$RGIF_PROJECT_DIR/bench/drumFrontier/run" \
-    --quick --jobs 2 --work "$PWD/work" --out "$PWD/out"
-cat log.drumFrontier
-for f in drumFrontier.txt drumFrontier.csv drumFrontier_10rpm.png
-do
-    [ -s "out/$f" ] || fail "bench/drumFrontier/run --quick wrote no out/$f"
-done
+runBenchQuick drumFrontier --jobs 2
+requireOutputs drumFrontier.txt drumFrontier.csv drumFrontier_10rpm.png
 
 python3 - out/drumFrontier.csv > checks.txt <<'PY'
 import csv, math, sys

@@ -12,13 +12,8 @@
 #     one (recomputed here from the CSV).
 . "$RGIF_TESTS/testFunctions"
 
-runLogged log.frontier "$RGIF_PROJECT_DIR/bench/inclinedPlaneFrontier/run" \
-    --quick --work "$PWD/work" --out "$PWD/out"
-cat log.frontier
-for f in inclinedPlaneFrontier.txt inclinedPlaneFrontier.csv inclinedPlaneFrontier.png
-do
-    [ -s "out/$f" ] || fail "bench/inclinedPlaneFrontier/run --quick wrote no out/$f"
-done
+runBenchQuick inclinedPlaneFrontier
+requireOutputs inclinedPlaneFrontier.txt inclinedPlaneFrontier.csv inclinedPlaneFrontier.png
 
 python3 - > check.txt <<'PY' || fail "could not read out/inclinedPlaneFrontier.csv"
 import csv, math

@@ -12,14 +12,8 @@
 #     largest subdomain shrinking with N, for every method.
 . "$RGIF_TESTS/testFunctions"
 
-runLogged log.parallelScaling "$RGIF_PROJECT_DIR/bench/parallelScaling/run" \
-    --quick --work "$PWD/work" --out "$PWD/out"
-cat log.parallelScaling
-for f in parallelScaling.txt parallelScaling.csv \
-    parallelScaling_decomposition.csv parallelScaling.png
-do
-    [ -s "out/$f" ] || fail "bench/parallelScaling/run --quick wrote no out/$f"
-done
+runBenchQuick parallelScaling
+requireOutputs parallelScaling.txt parallelScaling.csv parallelScaling_decomposition.csv parallelScaling.png
 
 python3 - > check.txt <<'PY' || fail "could not read the CSVs of out/"
 import csv, math

@@ -7,13 +7,8 @@
 # timings of a shared machine are too noisy for a pass/fail test).
 . "$RGIF_TESTS/testFunctions"
 
-runLogged log.solverCost "$RGIF_PROJECT_DIR/bench/solverCost/run" --quick \
-    --work "$PWD/work" --out "$PWD/out"
-cat log.solverCost
-for f in solverCost.txt solverCost.csv solverCost.png
-do
-    [ -s "out/$f" ] || fail "bench/solverCost/run --quick wrote no out/$f"
-done
+runBenchQuick solverCost
+requireOutputs solverCost.txt solverCost.csv solverCost.png
 rows=$(($(wc -l < out/solverCost.csv) - 1))
 [ "$rows" -eq 8 ] || fail "solverCost.csv has $rows runs, expected 8 (2 cases x 2 solvers x 2 runs)"
 awk -F, 'NR > 1 && !($6 > 0 && $6 < 1e3) { bad = 1; print "bad per-step time: " $0 } END { exit bad }' \

@@ -8,13 +8,8 @@
 # and the script recognised it), not a crash or a silent NaN.
 . "$RGIF_TESTS/testFunctions"
 
-runLogged log.stabilityStress "$RGIF_PROJECT_DIR/bench/stabilityStress/run" \
-    --quick --force --work "$PWD/work" --out "$PWD/out"
-cat log.stabilityStress
-for f in stabilityStress.txt stabilityStress.csv stabilityStress.png
-do
-    [ -s "out/$f" ] || fail "bench/stabilityStress/run --quick wrote no out/$f"
-done
+runBenchQuick stabilityStress --force
+requireOutputs stabilityStress.txt stabilityStress.csv stabilityStress.png
 
 # A column of a case's row, by the header's name
 col()
