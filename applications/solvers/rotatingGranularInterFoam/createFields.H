@@ -5,8 +5,10 @@
 
 Description
     Fields, mixture, rotating frame, gravity split and the pressure.
-    No turbulence model, no MRF, no hRef: the frame's origin is the
-    reference of gh and of p.
+    No turbulence model, no MRF, no hRef: in a closed domain gh and p are
+    referenced to the free surface (freeSurfaceReference; the thesis: to
+    the frame's origin and the reference cell), otherwise gh to the
+    frame's origin and p by the boundary conditions.
 \*---------------------------------------------------------------------------*/
 
 Info<< "Reading field p_rgh\n" << endl;
@@ -88,14 +90,15 @@ surfaceScalarField rhoPhi
 #include "readGravitationalAcceleration.H"
 
 {
-    // interFoam's hRef has no role here: the frame's origin is the
-    // reference of gh and p
+    // interFoam's hRef has no role here: the free surface (or the frame's
+    // origin) is the reference of gh
     IOobject hRefIO("hRef", runTime.constant(), mesh, IOobject::NO_READ);
     if (hRefIO.typeHeaderOk<uniformDimensionedScalarField>(false))
     {
         WarningInFunction
-            << "constant/hRef is ignored: the origin of "
-            << rotatingFrame::dictName << " is the reference of gh and p"
+            << "constant/hRef is ignored: gh is referenced to the free"
+            << " surface or to the origin of " << rotatingFrame::dictName
+            << " (PIMPLE hydrostaticReference)"
             << endl;
     }
 }
@@ -147,6 +150,12 @@ if (!frame.isStatic())
 }
 
 
+// References of gh and p at the free surface (closed domains)
+freeSurfaceReference surfaceRef(alpha1, pimple.dict(), p_rgh.needReference());
+surfaceRef.writeInfo(Info);
+surfaceRef.updateGhRef(gh);
+surfaceRef.referenceGh(gh, ghf);
+
 volScalarField p
 (
     IOobject
@@ -171,16 +180,7 @@ setRefCell
     pRefValue
 );
 
-if (p_rgh.needReference())
-{
-    p += dimensionedScalar
-    (
-        "p",
-        p.dimensions(),
-        pRefValue - getRefCellValue(p, pRefCell)
-    );
-    p_rgh = p - rho*gh;
-}
+#include "referencePressure.H"
 
 mesh.setFluxRequired(p_rgh.name());
 mesh.setFluxRequired(alpha1.name());

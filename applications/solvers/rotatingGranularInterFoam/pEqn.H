@@ -8,8 +8,8 @@ Description
     mesh. phig holds the face forces: surface tension (only when on),
     -ghf snGrad(rho) (gravity normal to the periodic directions and the
     centrifugal potential) and the periodic body force rhof (gPar . Sf).
-    p = p_rgh + rho gh; with a reference (pRefPoint/pRefCell, pRefValue)
-    p = pRefValue in the reference cell.
+    p = p_rgh + rho gh, then referenced (referencePressure.H): p = 0 on the
+    free surface, or p = pRefValue in the reference cell.
 \*---------------------------------------------------------------------------*/
 
 {
@@ -77,14 +77,5 @@ Description
 
     p == p_rgh + rho*gh;
 
-    if (p_rgh.needReference())
-    {
-        p += dimensionedScalar
-        (
-            "p",
-            p.dimensions(),
-            pRefValue - getRefCellValue(p, pRefCell)
-        );
-        p_rgh = p - rho*gh;
-    }
+    #include "referencePressure.H"
 }

@@ -95,6 +95,7 @@ Usage
 #include "fvOptions.H"
 #include "CorrectPhi.H"
 #include "IOmanip.H"
+#include "freeSurfaceReference.H"
 #include "fluxReconstruction.H"
 #include "wallFlux.H"
 #include "uniformDimensionedFields.H"
@@ -156,6 +157,7 @@ int main(int argc, char *argv[])
         #include "readTimeControls.H"
         #include "readProgressControls.H"
         #include "readFaultControls.H"
+        surfaceRef.read(pimple.dict());
 
         #include "CourantNo.H"
         #include "alphaCourantNo.H"
@@ -165,13 +167,7 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        // The frame at the new time: g(t), its split, gh and ghf
-        if (!frame.isStatic())
-        {
-            #include "splitGravity.H"
-            frame.calcGh(runTime.value(), gPerp, gh, ghf);
-            frame.report(Info, runTime.value(), g.value());
-        }
+        #include "updateGh.H"
 
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
@@ -195,6 +191,8 @@ int main(int argc, char *argv[])
                 #include "checkFieldsFinite.H"
             }
         }
+
+        #include "rebaseGh.H"
 
         if (runTime.writeTime())
         {

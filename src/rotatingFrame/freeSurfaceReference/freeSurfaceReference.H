@@ -1,0 +1,256 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | rotatingGranularInterFoam
+   \\    /   O peration     |
+    \\  /    A nd           | An add-on to OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of rotatingGranularInterFoam, an add-on to OpenFOAM;
+    GPL-3.0-or-later.
+
+    It is free software: you can redistribute it and/or modify it under the
+    terms of the GNU General Public License as published by the Free Software
+    Foundation, either version 3 of the License, or (at your option) any
+    later version. It is distributed in the hope that it will be useful, but
+    WITHOUT ANY WARRANTY; see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::freeSurfaceReference
+
+Description
+    References of the pressure and of the hydrostatic potential in a closed
+    two-phase domain (a drum): the air (the atmosphere of the drum) and the
+    free surface, the alpha = 0.5 iso-surface, instead of a drum-fixed
+    point.
+
+    Free-surface mean of a cell field f: the area-weighted mean of f at the
+    points where the alpha = 0.5 iso-surface crosses the lines between
+    neighbouring cell centres (internal, processor and cyclic faces; a
+    coupled face counts half on either side), alpha and f linear along that
+    line,
+
+        f_s  = f_P + w (f_N - f_P),  w = (0.5 - alpha_P)/(alpha_N - alpha_P),
+        <f>_s = sum |Sf| f_s / sum |Sf|,
+
+    taken twice: the second pass keeps the crossings within two standard
+    deviations of the first mean (a pocket of air trapped in the bed at the
+    wall, or a drop of grains in the air, lies far off the surface).
+
+    Air mean of f: the volume-weighted mean over the cells with
+    alpha < 0.01.
+
+    Both are global sums: the same in serial and in parallel, independent of
+    any reference cell.
+
+    pressureReference (closed domains only, i.e. p_rgh.needReference()):
+      atmosphere     after every pressure solve p and p_rgh are shifted so
+                     that the air's mean pressure is zero (gauge). The air
+                     is nearly uniform (rho_air g D ~ 5 Pa in the thesis'
+                     drum), so p ~ 0 on the free surface and a granular
+                     rheology sees the load of the grains above, at any
+                     fill, wherever pRefPoint lies (pRefPoint then only
+                     fixes the level of the linear solve).
+      referenceCell  the thesis' and interFoam's: p = pRefValue in the cell
+                     of pRefPoint/pRefCell (the drum axis in the thesis).
+
+    hydrostaticReference (closed domains only):
+      freeSurface    gh and ghf are referenced to the potential on the free
+                     surface, ghRef = <phi>_s with phi = g.(x - origin)
+                     + 0.5 |w x (x - origin)|^2 (interFoam's hRef for the
+                     gravity-plus-centrifugal potential of the drum frame),
+                     re-evaluated once per time step as the surface moves.
+                     The buoyancy flux -ghf snGrad(rho) is then small where
+                     the density jumps, and so is the error of its
+                     discretisation where the surface cuts cells.
+      origin         the thesis' and the earlier default: gh = 0 on the
+                     axis (balanced only while the surface passes through
+                     it on cell faces).
+
+    In an open domain (p_rgh fixed on some boundary) both references are
+    those of the boundary conditions and the entries are not used (the
+    solver says so).
+
+    Without air or without a free surface in the domain (a filled drum) the
+    reference cell and the last ghRef (initially the origin) are used, with
+    a warning.
+
+Usage
+    system/fvSolution:
+    \verbatim
+    PIMPLE
+    {
+        pressureReference     atmosphere;   // or referenceCell
+        hydrostaticReference  freeSurface;  // or origin
+        pRefPoint             (5e-05 5e-05 0.003125); // level of the solve
+        pRefValue             0;
+    }
+    \endverbatim
+
+    \table
+        Property             | Description             | Required | Default
+        pressureReference    | atmosphere or referenceCell | no   | atmosphere
+        hydrostaticReference | freeSurface or origin   | no       | freeSurface
+    \endtable
+
+    Any other value stops with a FatalIOError that names the keyword, the
+    dictionary and the allowed values.
+
+SourceFiles
+    freeSurfaceReference.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef freeSurfaceReference_H
+#define freeSurfaceReference_H
+
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "Enum.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class freeSurfaceReference Declaration
+\*---------------------------------------------------------------------------*/
+
+class freeSurfaceReference
+{
+public:
+
+    //- Where the pressure is zero (pRefValue)
+    enum class pressureMode { atmosphere, referenceCell };
+
+    //- Where the hydrostatic potential gh is zero
+    enum class potentialMode { freeSurface, origin };
+
+    static const Enum<pressureMode> pressureModeNames;
+    static const Enum<potentialMode> potentialModeNames;
+
+
+private:
+
+    // Private data
+
+        //- Cells with alpha below this are air (pressureReference)
+        static const scalar alphaAir_;
+
+        //- The volume fraction whose 0.5 iso-surface is the free surface
+        const volScalarField& alpha_;
+
+        //- True in a closed domain (p_rgh needs a reference)
+        const bool closed_;
+
+        pressureMode pressureMode_;
+
+        potentialMode potentialMode_;
+
+        //- The potential at the free surface subtracted from gh [m2/s2]
+        scalar ghRef_;
+
+        //- Warned already that no free surface was found
+        mutable bool warnedNoSurface_;
+
+
+    // Private Member Functions
+
+        //- Warn once that there is no free surface
+        void warnNoSurface(const char* what) const;
+
+        //- No copy construct
+        freeSurfaceReference(const freeSurfaceReference&) = delete;
+
+        //- No copy assignment
+        void operator=(const freeSurfaceReference&) = delete;
+
+
+public:
+
+    // Constructors
+
+        //- From the volume fraction, the PIMPLE dictionary and whether the
+        //  domain is closed (p_rgh.needReference())
+        freeSurfaceReference
+        (
+            const volScalarField& alpha,
+            const dictionary& pimpleDict,
+            const bool closed
+        );
+
+
+    // Member Functions
+
+        //- Area-weighted mean of f on the alpha = iso surface; false (and
+        //  mean untouched) when no cell-centre line crosses it
+        static bool surfaceMean
+        (
+            const volScalarField& alpha,
+            const volScalarField& f,
+            scalar& mean,
+            const scalar iso = 0.5
+        );
+
+        //- Volume-weighted mean of f over the cells with alpha < alphaMax;
+        //  false (and mean untouched) when there is none
+        static bool phaseMean
+        (
+            const volScalarField& alpha,
+            const volScalarField& f,
+            scalar& mean,
+            const scalar alphaMax
+        );
+
+        //- Re-read the entries (they may change during a run)
+        void read(const dictionary& pimpleDict);
+
+        //- Is the pressure referenced to the free surface?
+        bool pressureAtSurface() const
+        {
+            return closed_ && pressureMode_ == pressureMode::atmosphere;
+        }
+
+        //- Is gh referenced to the free surface?
+        bool potentialAtSurface() const
+        {
+            return closed_ && potentialMode_ == potentialMode::freeSurface;
+        }
+
+        //- The current potential reference [m2/s2] (0 unless at the surface)
+        scalar ghRef() const
+        {
+            return ghRef_;
+        }
+
+        //- Update ghRef from the origin-referenced potential gh0 and the
+        //  current alpha; kept when there is no free surface
+        void updateGhRef(const volScalarField& gh0);
+
+        //- Subtract ghRef from gh and ghf (no-op unless at the surface)
+        void referenceGh(volScalarField& gh, surfaceScalarField& ghf) const;
+
+        //- Shift p and p_rgh so that the air's mean p is 0; returns
+        //  false (nothing changed) when it does not apply or there is no
+        //  surface, for the caller to use its reference cell
+        bool referencePressure
+        (
+            volScalarField& p,
+            volScalarField& p_rgh
+        ) const;
+
+        //- Log the settings
+        void writeInfo(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
