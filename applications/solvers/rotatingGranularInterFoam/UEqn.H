@@ -14,7 +14,8 @@ Description
     divDevRhoReff(rho, U), term for term (so the scheme names are
     div(((rho*nuEff)*dev2(T(grad(U))))) and laplacian((rho*nuEff),U)).
     Coriolis and Euler forces are explicit cell sources (not built for a
-    static frame). The face forces: surface tension (only when on), the
+    static frame); the optional drag on the air (airDamping, PIMPLE) is
+    implicit. The face forces: surface tension (only when on), the
     buoyancy -ghf snGrad(rho) (gravity and centrifugal potential), the
     periodic body force rhof (gPar . Sf) (only with periodic gravity) and
     -snGrad(p_rgh).
@@ -46,6 +47,11 @@ Description
     if (!frame.isStatic())
     {
         UEqn -= frame.fictitiousForce(rho, U, runTime.value());
+    }
+
+    if (damping.active())
+    {
+        UEqn += damping.Sp(U);
     }
 
     UEqn.relax();

@@ -185,4 +185,8 @@ setRefCell
 mesh.setFluxRequired(p_rgh.name());
 mesh.setFluxRequired(alpha1.name());
 
+// Optional drag on the air (PIMPLE airDamping)
+airDamping damping(alpha1, rho2, pimple.dict());
+damping.writeInfo(Info);
+
 #include "createFvOptions.H"

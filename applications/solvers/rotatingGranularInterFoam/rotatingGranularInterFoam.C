@@ -96,6 +96,7 @@ Usage
 #include "CorrectPhi.H"
 #include "IOmanip.H"
 #include "freeSurfaceReference.H"
+#include "airDamping.H"
 #include "fluxReconstruction.H"
 #include "wallFlux.H"
 #include "uniformDimensionedFields.H"
@@ -158,6 +159,7 @@ int main(int argc, char *argv[])
         #include "readProgressControls.H"
         #include "readFaultControls.H"
         surfaceRef.read(pimple.dict());
+        damping.read(pimple.dict());
 
         #include "CourantNo.H"
         #include "alphaCourantNo.H"
