@@ -271,8 +271,12 @@ bool Foam::freeSurfaceReference::referencePressure
         return false;
     }
 
+    // p_rgh = p - rho gh is the air's pressure extrapolated along its own
+    // hydrostatic gradient to gh = 0, the free surface (when gh is
+    // referenced there): the air's mean of it is the surface pressure,
+    // without the air's hydrostatic offset of its centroid
     scalar pSurface = 0;
-    if (!phaseMean(alpha_, p, pSurface, alphaAir_))
+    if (!phaseMean(alpha_, p_rgh, pSurface, alphaAir_))
     {
         warnNoSurface("pressureReference");
         return false;

@@ -45,9 +45,11 @@ Description
 
     pressureReference (closed domains only, i.e. p_rgh.needReference()):
       atmosphere     after every pressure solve p and p_rgh are shifted so
-                     that the air's mean pressure is zero (gauge). The air
-                     is nearly uniform (rho_air g D ~ 5 Pa in the thesis'
-                     drum), so p ~ 0 on the free surface and a granular
+                     that the air's mean of p_rgh = p - rho gh is zero
+                     (gauge): with gh = 0 on the free surface that is the
+                     air's pressure carried to the surface along the air's
+                     own hydrostatic gradient (rho_air g D ~ 5 Pa in the
+                     thesis' drum). So p ~ 0 on the free surface and a granular
                      rheology sees the load of the grains above, at any
                      fill, wherever pRefPoint lies (pRefPoint then only
                      fixes the level of the linear solve).
@@ -231,7 +233,7 @@ public:
         //- Subtract ghRef from gh and ghf (no-op unless at the surface)
         void referenceGh(volScalarField& gh, surfaceScalarField& ghf) const;
 
-        //- Shift p and p_rgh so that the air's mean p is 0; returns
+        //- Shift p and p_rgh so that the air's mean p_rgh is 0; returns
         //  false (nothing changed) when it does not apply or there is no
         //  surface, for the caller to use its reference cell
         bool referencePressure
