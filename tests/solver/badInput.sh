@@ -2,8 +2,9 @@
 # Input validation: the solver stops with FOAM FATAL IO ERROR, naming the
 # keyword and the file, for bad constant/rotatingFrameProperties (no rate,
 # both rates, a zero axis, no origin, no axis, a rate Function1 without an
-# integral, a repeating table), a bad progressInterval (controlDict) and a
-# negative sigma (transportProperties). The good case runs (control).
+# integral, a repeating table), a bad progressInterval (controlDict), a
+# negative sigma (transportProperties), and bad PIMPLE pressureReference,
+# hydrostaticReference and airDamping entries (fvSolution). The good case runs (control).
 . "$RGIF_TESTS/testFunctions"
 
 cp -r "$RGIF_TESTS/solver/rigidBox" good
@@ -76,5 +77,27 @@ expectFatal badProgress "system/controlDict" "'progressInterval'" ">= 1"
 newCase badSigma
 foamDictionary -entry sigma -set -1 badSigma/constant/transportProperties > /dev/null
 expectFatal badSigma "constant/transportProperties" "'sigma'" ">= 0"
+
+# PIMPLE entries of the references and the air drag (system/fvSolution)
+fvs=system/fvSolution
+newCase badPressureRef
+foamDictionary -entry PIMPLE/pressureReference -add axis badPressureRef/$fvs > /dev/null
+expectFatal badPressureRef "$fvs" "pressureReference" "atmosphere" "referenceCell"
+
+newCase badHydrostaticRef
+foamDictionary -entry PIMPLE/hydrostaticReference -add surface badHydrostaticRef/$fvs > /dev/null
+expectFatal badHydrostaticRef "$fvs" "hydrostaticReference" "freeSurface" "origin"
+
+newCase badDampingTime
+foamDictionary -entry PIMPLE/airDamping -add "{ timeScale 0; }" badDampingTime/$fvs > /dev/null
+expectFatal badDampingTime "$fvs" "'timeScale'" "> 0"
+
+newCase badDampingAlpha
+foamDictionary -entry PIMPLE/airDamping -add "{ timeScale 1e-3; alphaMax 0.7; }" badDampingAlpha/$fvs > /dev/null
+expectFatal badDampingAlpha "$fvs" "'alphaMax'" "0 < alphaMax <= 0.5"
+
+newCase badDampingKey
+foamDictionary -entry PIMPLE/airDamping -add "{ timeScale 1e-3; tau 1; }" badDampingKey/$fvs > /dev/null
+expectFatal badDampingKey "$fvs" "'tau'" "timeScale and alphaMax"
 
 echo "bad input: passed"

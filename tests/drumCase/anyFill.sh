@@ -1,0 +1,72 @@
+#!/bin/bash
+# The drum at any fill (issue #13): rotating 2D drums (O-grid, 40 across,
+# 5 rpm, the thesis' grains, 3 s from rest) at fills 0.2 ... 0.8, with the
+# default references (PIMPLE pressureReference atmosphere,
+# hydrostaticReference freeSurface). At t = 3 s:
+#   - no grain cell more than two cells below the free surface has p <= 0
+#     (the rheology's "p <= 0 -> no viscosity" only on the surface);
+#   - the pressure of the air next to the free surface is within
+#     rho_air g D (4.9 Pa) of zero (the atmosphere is the reference);
+# and the dynamic angle at the centre plane over 2-3 s lies above the
+# static angle atan(mu_s) = 20.0 deg.
+# Control: the thesis' references (referenceCell on the axis, gh from the
+# origin) at fill 0.7 put p <= 0 into the bed (128 of 611 deep cells when
+# written) and must fail the first check, or the check proves nothing.
+# The air/grain speed ratio is printed (not asserted here: see the
+# solver's README, "Air").
+. "$RGIF_TESTS/testFunctions"
+
+n=40
+dx=$(awk -v n=$n 'BEGIN { printf "%.10g", 0.5/n }')
+thetaStatic=$(awk 'BEGIN { printf "%.6f", atan2(0.364, 1)*180/3.14159265358979 }')
+
+# run CASE FILL [extra fvSolution PIMPLE entries as KEY=VALUE ...]
+run()
+{
+    local case="$1" fill="$2" kv
+    shift 2
+    runLogged "log.make.$case" makeDrumCase --2d --rpm 5 --fill "$fill" \
+        --n-across $n --end-time 3 --write-interval 3 "$case"
+    for kv in "$@"
+    do
+        foamDictionary -entry "PIMPLE/${kv%%=*}" -add "${kv#*=}" \
+            "$case/system/fvSolution" > /dev/null
+    done
+    (cd "$case" && runLogged log.rotatingGranularInterFoam rotatingGranularInterFoam)
+    grep -q "^End" "$case/log.rotatingGranularInterFoam" || fail "$case did not finish"
+    python3 "$RGIF_TESTS/drumCase/checkAnyFill.py" "$case" 3 "$dx" 1 9.81 0.5 \
+        > "$case/checks"
+}
+
+value()
+{
+    awk -v k="$2" '$1 == k { print $2 }' "$1/checks"
+}
+
+thetaMean()
+{
+    python3 - "$1/postProcessing/drumObservables/0/drumObservables.dat" <<'PY'
+import sys, numpy as np
+f = sys.argv[1]
+names = [l for l in open(f) if l.startswith("#")][-1][1:].split()
+d = np.genfromtxt(f, comments="#")
+sel = (d[:, 0] >= 2) & (d[:, 0] <= 3)
+print("%.4f" % np.nanmean(d[sel, names.index("theta_centre")]))
+PY
+}
+
+for fill in 0.2 0.3 0.4 0.5 0.6 0.7 0.8
+do
+    case=fill$fill
+    run $case $fill
+    echo "fill $fill: $(tr '\n' ' ' < $case/checks)"
+    checkLess "fill $fill: grain cells > 2 cells deep with p <= 0" "$(value $case pNegDeep)" 0
+    checkLess "fill $fill: |p| of the air at the surface (Pa)" "$(value $case pSurfAir)" "$(value $case pSurfTol)"
+    checkRange "fill $fill: theta at the centre over 2-3 s (deg)" "$(thetaMean $case)" "$thetaStatic" 90
+done
+
+run control0.7 0.7 pressureReference=referenceCell hydrostaticReference=origin
+neg=$(value control0.7 pNegDeep)
+echo "control (thesis references, fill 0.7): $neg deep grain cells with p <= 0"
+[ "$neg" -gt 0 ] || fail "control: the axis-referenced pressure left no deep cell with p <= 0: the check cannot tell"
+echo "any fill: passed"

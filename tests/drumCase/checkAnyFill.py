@@ -1,0 +1,58 @@
+"""Checks of a rotating 2D drum at time T (tests/drumCase/anyFill.sh).
+
+    checkAnyFill.py CASE TIME DX RHO_AIR G D
+
+Prints, one per line, "name value":
+  pNegDeep   grain cells (alpha > 0.5) more than two cells below the free
+             surface (their centre farther than 2 DX from every cell centre
+             with alpha < 0.5) whose p <= 0
+  deepCells  how many such deep grain cells there are
+  pSurfAir   max |p| over the air cells (alpha < 0.01) next to the surface
+             (within 1.5 DX of a cell with alpha > 0.5)
+  pSurfTol   rho_air g D, the tolerance of pSurfAir
+  ratio      max lab-frame air speed (alpha < 0.5) / max grain speed
+Cell centres come from postProcess -func writeCellCentres (written first).
+"""
+import os
+import subprocess
+import sys
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+sys.path.insert(0, os.path.join(os.environ["RGIF_PROJECT_DIR"], "python"))
+from foamFields import read_internal_field  # noqa: E402
+
+case, time = sys.argv[1], sys.argv[2]
+dx, rho_air, g, D = (float(v) for v in sys.argv[3:7])
+
+if not os.path.exists(os.path.join(case, time, "C")):
+    subprocess.run(["postProcess", "-case", case, "-func", "writeCellCentres",
+                    "-time", time], check=True, capture_output=True)
+
+
+def field(name, n=None):
+    return read_internal_field(os.path.join(case, time, name), n)
+
+
+C = field("C")[:, :2]
+n = len(C)
+alpha = field("alpha.grains", n)
+p = field("p", n)
+U = field("U_lab", n)
+
+grains = alpha > 0.5
+notGrains = ~grains
+tree = cKDTree(C[notGrains])
+depth, _ = tree.query(C[grains])
+deep = np.where(grains)[0][depth > 2*dx]
+print("pNegDeep %d" % np.count_nonzero(p[deep] <= 0))
+print("deepCells %d" % len(deep))
+
+air = alpha < 0.01
+near, _ = cKDTree(C[grains]).query(C[air])
+surfAir = np.where(air)[0][near < 1.5*dx]
+print("pSurfAir %.6g" % (np.abs(p[surfAir]).max() if len(surfAir) else np.nan))
+print("pSurfTol %.6g" % (rho_air*g*D))
+speed = np.linalg.norm(U, axis=1)
+print("ratio %.6g" % (speed[notGrains].max()/speed[grains].max()))

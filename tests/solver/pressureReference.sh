@@ -1,0 +1,60 @@
+#!/bin/bash
+# The pressure reference is the drum's air (PIMPLE pressureReference
+# atmosphere): where pRefPoint lies, on the axis inside a 0.7 fill's bed
+# (the generated case), in the air, or deep in the bed, changes nothing
+# beyond solver tolerance. 2D O-grid drum, 40 across, 5 rpm, fill 0.7,
+# 0.5 s from rest: the p and U fields of the three runs must agree to
+# 1e-6 of their largest values.
+# Control: with pressureReference referenceCell the same moves shift p by
+# the hydrostatic head between the points (several hundred Pa).
+. "$RGIF_TESTS/testFunctions"
+
+runLogged log.make makeDrumCase --2d --rpm 5 --fill 0.7 --n-across 40 \
+    --end-time 0.5 --write-interval 0.5 base
+z=$(sed -n 's/^ *pRefPoint *([^ ]* [^ ]* \([^)]*\));.*/\1/p' base/system/fvSolution)
+[ -n "$z" ] || fail "no pRefPoint in the generated fvSolution"
+
+# run CASE POINT [PRESSUREREFERENCE]
+run()
+{
+    rm -rf "$1"
+    cp -r base "$1"
+    foamDictionary -entry PIMPLE/pRefPoint -set "$2" "$1/system/fvSolution" > /dev/null
+    if [ -n "$3" ]
+    then
+        foamDictionary -entry PIMPLE/pressureReference -add "$3" \
+            "$1/system/fvSolution" > /dev/null
+    fi
+    (cd "$1" && runLogged log.rotatingGranularInterFoam rotatingGranularInterFoam)
+    grep -q "^End" "$1/log.rotatingGranularInterFoam" || fail "$1 did not finish"
+}
+
+# compare A B FIELD: max |A - B| / max |A| of FIELD at 0.5 s
+compare()
+{
+    python3 - "$1/0.5/$3" "$2/0.5/$3" <<'PY'
+import sys, numpy as np
+from foamFields import read_internal_field as r
+a, b = r(sys.argv[1]), r(sys.argv[2])
+print("%.3g" % (np.abs(a - b).max()/np.abs(a).max()))
+PY
+}
+
+run axis "(5e-05 5e-05 $z)"
+run air "(0 0.2 $z)"
+run bed "(0 -0.2 $z)"
+for other in air bed
+do
+    for f in p U
+    do
+        checkLess "pRefPoint on the axis vs in the $other: $f" "$(compare axis $other $f)" 1e-6
+    done
+done
+
+run controlAxis "(5e-05 5e-05 $z)" referenceCell
+run controlAir "(0 0.2 $z)" referenceCell
+d=$(compare controlAxis controlAir p)
+echo "control: referenceCell, axis vs air: p differs by $d of its maximum"
+awk -v d="$d" 'BEGIN { exit !(d > 1e-3) }' \
+    || fail "control: moving the reference cell did not change p ($d): the check cannot tell"
+echo "pressure reference: passed"
