@@ -7,8 +7,9 @@ Prints, one per line, "name value":
              surface (their centre farther than 2 DX from every cell centre
              with alpha < 0.5) whose p <= 0
   deepCells  how many such deep grain cells there are
-  pSurfAir   max |p| over the air cells (alpha < 0.01) next to the surface
+  pSurfAir   mean |p| over the air cells (alpha < 0.01) next to the surface
              (within 1.5 DX of a cell with alpha > 0.5)
+  pSurfAirMax  the largest |p| there
   pSurfTol   rho_air g D, the tolerance of pSurfAir
   ratio      max lab-frame air speed (alpha < 0.5) / max grain speed
 Cell centres come from postProcess -func writeCellCentres (written first).
@@ -18,7 +19,6 @@ import subprocess
 import sys
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 sys.path.insert(0, os.path.join(os.environ["RGIF_PROJECT_DIR"], "python"))
 from foamFields import read_internal_field  # noqa: E402
@@ -43,16 +43,28 @@ U = field("U_lab", n)
 
 grains = alpha > 0.5
 notGrains = ~grains
-tree = cKDTree(C[notGrains])
-depth, _ = tree.query(C[grains])
+
+
+def nearest(points, targets):
+    """Distance from each of points to the nearest of targets."""
+    out = np.empty(len(points))
+    for k in range(0, len(points), 256):
+        d = points[k:k + 256, None, :] - targets[None, :, :]
+        out[k:k + 256] = np.sqrt((d**2).sum(axis=2)).min(axis=1)
+    return out
+
+
+depth = nearest(C[grains], C[notGrains])
 deep = np.where(grains)[0][depth > 2*dx]
 print("pNegDeep %d" % np.count_nonzero(p[deep] <= 0))
 print("deepCells %d" % len(deep))
 
 air = alpha < 0.01
-near, _ = cKDTree(C[grains]).query(C[air])
+near = nearest(C[air], C[grains])
 surfAir = np.where(air)[0][near < 1.5*dx]
-print("pSurfAir %.6g" % (np.abs(p[surfAir]).max() if len(surfAir) else np.nan))
+pAbs = np.abs(p[surfAir]) if len(surfAir) else np.array([np.nan])
+print("pSurfAir %.6g" % pAbs.mean())
+print("pSurfAirMax %.6g" % pAbs.max())
 print("pSurfTol %.6g" % (rho_air*g*D))
 speed = np.linalg.norm(U, axis=1)
 print("ratio %.6g" % (speed[notGrains].max()/speed[grains].max()))

@@ -4,14 +4,19 @@
 # (the generated case), in the air, or deep in the bed, changes nothing
 # beyond solver tolerance. 2D O-grid drum, 40 across, 5 rpm, fill 0.7,
 # 0.5 s from rest: the p and U fields of the three runs must agree to
-# 1e-6 of their largest values.
+# 1e-6 of their largest values (pressure solves converged to 1e-10 in every
+# corrector).
 # Control: with pressureReference referenceCell the same moves shift p by
 # the hydrostatic head between the points (several hundred Pa).
 . "$RGIF_TESTS/testFunctions"
 
 runLogged log.make makeDrumCase --2d --rpm 5 --fill 0.7 --n-across 40 \
     --end-time 0.5 --write-interval 0.5 base
-z=$(sed -n 's/^ *pRefPoint *([^ ]* [^ ]* \([^)]*\));.*/\1/p' base/system/fvSolution)
+# The p_rgh solves to 1e-10 with relTol 0 in every corrector: with the
+# template's relTol 0.01 the non-final correctors stop at 1 % of a residual
+# that depends on the solve's level, and the runs then differ by that much
+foamDictionary -entry solvers/p_rgh/relTol -set 0 base/system/fvSolution > /dev/null
+z=$(foamDictionary -entry PIMPLE/pRefPoint -value base/system/fvSolution | tr -d '()' | awk '{ print $3 }')
 [ -n "$z" ] || fail "no pRefPoint in the generated fvSolution"
 
 # run CASE POINT [PRESSUREREFERENCE]
