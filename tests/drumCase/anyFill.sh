@@ -32,7 +32,7 @@ run()
         --n-across $n --end-time 3 --write-interval 3 "$case"
     for kv in "$@"
     do
-        foamDictionary -entry "PIMPLE/${kv%%=*}" -add "${kv#*=}" \
+        foamDictionary -entry "PIMPLE/${kv%%=*}" -set "${kv#*=}" \
             "$case/system/fvSolution" > /dev/null
     done
     (cd "$case" && runLogged log.rotatingGranularInterFoam rotatingGranularInterFoam)
