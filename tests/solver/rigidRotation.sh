@@ -7,7 +7,7 @@
 # hydrostatic-centrifugal balance
 #     p = rho [g(t).x + 0.5 Omega^2 (x^2 + y^2)],  p = 0 on the axis
 # (pRefPoint), with g(t) the lab gravity turned by -Omega t (relative
-# error 1e-8); the logged angle is Omega t (1e-12) and g(t = 0.25 s) is
+# error 1e-9); the logged angle is Omega t (1e-12) and g(t = 0.25 s) is
 # (-9.81 0 0) (1e-12); the U_lab written is w x r_lab (1e-10 m/s).
 . "$RGIF_TESTS/testFunctions"
 
@@ -79,10 +79,7 @@ cat results.txt
 val() { awk -v k="$1" '$1 == k {print $2}' results.txt; }
 grep -q "0.25" <<< "$(grep ^times results.txt)" || fail "no output at the quarter turn"
 checkLess "max |U| over the output times (m/s)" "$(val maxU)" 1e-6
-# 1e-8: the p_rgh solves' tolerance (1e-10 on the normalised residual);
-# since p_rgh = p - rho gh is rebased every step as gravity turns (so that p
-# carries over) the iterates end at 5e-9 instead of below 1e-9
-checkLess "max relative error of p vs the hydrostatic-centrifugal balance" "$(val maxPErr)" 1e-8
+checkLess "max relative error of p vs the hydrostatic-centrifugal balance" "$(val maxPErr)" 1e-9
 checkLess "max |U_lab - w x r_lab| at the quarter turn (m/s)" "$(val UlabErr)" 1e-10
 checkLess "max relative error of the logged angle vs Omega t" "$(val angleErr)" 1e-12
 checkLess "|g(0.25 s) - (-9.81 0 0)| (m/s2, from the log)" "$(val gQuarterErr)" 1e-12
