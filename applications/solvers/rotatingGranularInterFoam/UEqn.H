@@ -16,12 +16,17 @@ Description
     Coriolis and Euler forces are explicit cell sources (not built for a
     static frame); the optional drag on the air (airDamping, PIMPLE) is
     implicit. The face forces: surface tension (only when on), the
-    buoyancy -ghf snGrad(rho) (gravity and centrifugal potential), the
+    buoyancy -ghfB snGrad(rho) (gravity and centrifugal potential; ghfB
+    the potential of the free surface, class interfaceBuoyancy), the
     periodic body force rhof (gPar . Sf) (only with periodic gravity) and
     -snGrad(p_rgh).
 \*---------------------------------------------------------------------------*/
 
     const volScalarField muEff("(rho*nuEff)", rho*mixture.nu());
+
+    // The buoyancy's face potential (interfaceBuoyancy): gh of the free
+    // surface near the face, or interFoam's ghf; pEqn uses it too
+    const surfaceScalarField ghfB(buoyancy.ghfB(gh, ghf));
 
     // Periodic body force rho gPar on the faces, rhof (gPar . Sf) (only
     // with gravity along translational cyclics); pEqn uses it too
@@ -64,8 +69,8 @@ Description
         tmp<surfaceScalarField> tfaceForce
         (
             mixture.surfaceTension()
-          ? mixture.surfaceTensionForce() - ghf*fvc::snGrad(rho)
-          : -ghf*fvc::snGrad(rho)
+          ? mixture.surfaceTensionForce() - ghfB*fvc::snGrad(rho)
+          : -ghfB*fvc::snGrad(rho)
         );
 
         surfaceScalarField faceForceFlux

@@ -185,6 +185,10 @@ setRefCell
 mesh.setFluxRequired(p_rgh.name());
 mesh.setFluxRequired(alpha1.name());
 
+// The buoyancy's face potential (PIMPLE buoyancyPotential)
+interfaceBuoyancy buoyancy(alpha1, pimple.dict());
+buoyancy.writeInfo(Info);
+
 // Optional drag on the air (PIMPLE airDamping)
 airDamping damping(alpha1, rho2, pimple.dict());
 damping.writeInfo(Info);

@@ -6,8 +6,8 @@
 Description
     Pressure equation in the balanced face-flux form of interFoam, static
     mesh. phig holds the face forces: surface tension (only when on),
-    -ghf snGrad(rho) (gravity normal to the periodic directions and the
-    centrifugal potential) and the periodic body force rhof (gPar . Sf).
+    -ghfB snGrad(rho) (gravity normal to the periodic directions and the
+    centrifugal potential, ghfB from UEqn.H) and the periodic body force rhof (gPar . Sf).
     p = p_rgh + rho gh, then referenced (referencePressure.H): p = 0 on the
     free surface, or p = pRefValue in the reference cell.
 \*---------------------------------------------------------------------------*/
@@ -34,8 +34,8 @@ Description
     (
         (
             mixture.surfaceTension()
-          ? mixture.surfaceTensionForce() - ghf*fvc::snGrad(rho)
-          : -ghf*fvc::snGrad(rho)
+          ? mixture.surfaceTensionForce() - ghfB*fvc::snGrad(rho)
+          : -ghfB*fvc::snGrad(rho)
         )*rAUf*mesh.magSf()
     );
 

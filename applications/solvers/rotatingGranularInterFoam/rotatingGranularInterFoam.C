@@ -97,6 +97,7 @@ Usage
 #include "IOmanip.H"
 #include "freeSurfaceReference.H"
 #include "airDamping.H"
+#include "interfaceBuoyancy.H"
 #include "fluxReconstruction.H"
 #include "wallFlux.H"
 #include "uniformDimensionedFields.H"
@@ -160,6 +161,7 @@ int main(int argc, char *argv[])
         #include "readFaultControls.H"
         surfaceRef.read(pimple.dict());
         damping.read(pimple.dict());
+        buoyancy.read(pimple.dict());
 
         #include "CourantNo.H"
         #include "alphaCourantNo.H"

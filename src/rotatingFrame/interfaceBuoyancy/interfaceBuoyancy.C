@@ -1,0 +1,285 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | rotatingGranularInterFoam
+   \\    /   O peration     |
+    \\  /    A nd           | An add-on to OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of rotatingGranularInterFoam, an add-on to OpenFOAM;
+    GPL-3.0-or-later.
+
+    It is free software: you can redistribute it and/or modify it under the
+    terms of the GNU General Public License as published by the Free Software
+    Foundation, either version 3 of the License, or (at your option) any
+    later version. It is distributed in the hope that it will be useful, but
+    WITHOUT ANY WARRANTY; see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "interfaceBuoyancy.H"
+#include "zeroGradientFvPatchFields.H"
+#include "midPoint.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::interfaceBuoyancy::potentialMode>
+Foam::interfaceBuoyancy::potentialModeNames
+({
+    { potentialMode::faceCentre, "faceCentre" },
+    { potentialMode::freeSurface, "freeSurface" },
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::interfaceBuoyancy::interfaceBuoyancy
+(
+    const volScalarField& alpha,
+    const dictionary& pimpleDict
+)
+:
+    alpha_(alpha),
+    mode_(potentialMode::freeSurface),
+    nLayers_(3)
+{
+    read(pimpleDict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::interfaceBuoyancy::read(const dictionary& pimpleDict)
+{
+    const word key("buoyancyPotential");
+    if (pimpleDict.found(key))
+    {
+        const word value(pimpleDict.get<word>(key));
+        if (!potentialModeNames.found(value))
+        {
+            FatalIOErrorInFunction(pimpleDict)
+                << "Entry '" << key << "' in " << pimpleDict.name() << " is '"
+                << value << "': where the buoyancy flux takes gh, allowed: "
+                << "faceCentre (interFoam) or freeSurface (default)"
+                << nl << exit(FatalIOError);
+        }
+        mode_ = potentialModeNames.get(value);
+    }
+    else
+    {
+        mode_ = potentialMode::freeSurface;
+    }
+
+    nLayers_ = pimpleDict.lookupOrDefault<label>("buoyancyLayers", 3);
+    if (nLayers_ < 1)
+    {
+        FatalIOErrorInFunction(pimpleDict)
+            << "Entry 'buoyancyLayers' in " << pimpleDict.name() << " is "
+            << nLayers_ << ": the cells on either side of the free surface"
+            << " that take its potential, allowed range: an integer >= 1"
+            << " (default 3)" << nl << exit(FatalIOError);
+    }
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::interfaceBuoyancy::surfacePotential
+(
+    const volScalarField& gh
+) const
+{
+    const fvMesh& mesh = alpha_.mesh();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const scalarField& magSf = mesh.magSf();
+    const scalar iso = 0.5;
+
+    // Sums of the crossings' potential and weights per cell
+    tmp<volScalarField> tghs
+    (
+        new volScalarField
+        (
+            IOobject("ghSurface", mesh.time().timeName(), mesh),
+            mesh,
+            dimensionedScalar(gh.dimensions(), Zero),
+            zeroGradientFvPatchScalarField::typeName
+        )
+    );
+    volScalarField& ghs = tghs.ref();
+
+    volScalarField known
+    (
+        IOobject("ghSurfaceKnown", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    );
+
+    scalarField sumW(mesh.nCells(), Zero);
+    scalarField& ghsI = ghs.primitiveFieldRef();
+
+    forAll(own, facei)
+    {
+        const label P = own[facei];
+        const label N = nei[facei];
+        const scalar aP = alpha_[P];
+        const scalar aN = alpha_[N];
+
+        if ((aP - iso)*(aN - iso) < 0)
+        {
+            const scalar ghc = gh[P] + (iso - aP)/(aN - aP)*(gh[N] - gh[P]);
+            ghsI[P] += magSf[facei]*ghc;
+            ghsI[N] += magSf[facei]*ghc;
+            sumW[P] += magSf[facei];
+            sumW[N] += magSf[facei];
+        }
+    }
+
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& pp = mesh.boundary()[patchi];
+
+        if (!pp.coupled())
+        {
+            continue;
+        }
+
+        const scalarField aP(alpha_.boundaryField()[patchi].patchInternalField());
+        const scalarField aN(alpha_.boundaryField()[patchi].patchNeighbourField());
+        const scalarField gP(gh.boundaryField()[patchi].patchInternalField());
+        const scalarField gN(gh.boundaryField()[patchi].patchNeighbourField());
+        const labelUList& faceCells = pp.faceCells();
+        const scalarField& pMagSf = pp.magSf();
+
+        forAll(pp, i)
+        {
+            if ((aP[i] - iso)*(aN[i] - iso) < 0)
+            {
+                const scalar ghc =
+                    gP[i] + (iso - aP[i])/(aN[i] - aP[i])*(gN[i] - gP[i]);
+                ghsI[faceCells[i]] += pMagSf[i]*ghc;
+                sumW[faceCells[i]] += pMagSf[i];
+            }
+        }
+    }
+
+    scalarField& knownI = known.primitiveFieldRef();
+    forAll(ghsI, celli)
+    {
+        if (sumW[celli] > 0)
+        {
+            ghsI[celli] /= sumW[celli];
+            knownI[celli] = 1;
+        }
+    }
+
+    // Carry the surface potential nLayers cells out: each unknown cell
+    // takes the mean of its known neighbours of the previous layer
+    for (label layer = 0; layer < nLayers_; ++layer)
+    {
+        ghs.correctBoundaryConditions();
+        known.correctBoundaryConditions();
+
+        scalarField sumGh(mesh.nCells(), Zero);
+        scalarField count(mesh.nCells(), Zero);
+
+        forAll(own, facei)
+        {
+            const label P = own[facei];
+            const label N = nei[facei];
+
+            if (knownI[P] > 0.5 && knownI[N] < 0.5)
+            {
+                sumGh[N] += ghsI[P];
+                count[N] += 1;
+            }
+            else if (knownI[N] > 0.5 && knownI[P] < 0.5)
+            {
+                sumGh[P] += ghsI[N];
+                count[P] += 1;
+            }
+        }
+
+        forAll(mesh.boundary(), patchi)
+        {
+            const fvPatch& pp = mesh.boundary()[patchi];
+
+            if (!pp.coupled())
+            {
+                continue;
+            }
+
+            const scalarField kN(known.boundaryField()[patchi].patchNeighbourField());
+            const scalarField gN(ghs.boundaryField()[patchi].patchNeighbourField());
+            const labelUList& faceCells = pp.faceCells();
+
+            forAll(pp, i)
+            {
+                if (kN[i] > 0.5 && knownI[faceCells[i]] < 0.5)
+                {
+                    sumGh[faceCells[i]] += gN[i];
+                    count[faceCells[i]] += 1;
+                }
+            }
+        }
+
+        forAll(ghsI, celli)
+        {
+            if (count[celli] > 0)
+            {
+                ghsI[celli] = sumGh[celli]/count[celli];
+                knownI[celli] = 1;
+            }
+        }
+    }
+
+    // No surface near: the cell's own potential
+    forAll(ghsI, celli)
+    {
+        if (knownI[celli] < 0.5)
+        {
+            ghsI[celli] = gh[celli];
+        }
+    }
+
+    ghs.correctBoundaryConditions();
+
+    return tghs;
+}
+
+
+Foam::tmp<Foam::surfaceScalarField> Foam::interfaceBuoyancy::ghfB
+(
+    const volScalarField& gh,
+    const surfaceScalarField& ghf
+) const
+{
+    if (faceCentre())
+    {
+        return tmp<surfaceScalarField>::New("ghfB", ghf);
+    }
+
+    tmp<surfaceScalarField> tghfB
+    (
+        midPoint<scalar>(alpha_.mesh()).interpolate(surfacePotential(gh))
+    );
+    tghfB.ref().rename("ghfB");
+    return tghfB;
+}
+
+
+void Foam::interfaceBuoyancy::writeInfo(Ostream& os) const
+{
+    os  << "Buoyancy potential: " << potentialModeNames[mode_];
+    if (faceCentre())
+    {
+        os  << " (gh at the face centres, interFoam's)" << nl;
+    }
+    else
+    {
+        os  << " (gh of the free surface, carried " << nLayers_
+            << " cells out from the alpha = 0.5 crossings)" << nl;
+    }
+}
+
+
+// ************************************************************************* //
