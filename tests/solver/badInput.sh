@@ -4,7 +4,8 @@
 # both rates, a zero axis, no origin, no axis, a rate Function1 without an
 # integral, a repeating table), a bad progressInterval (controlDict), a
 # negative sigma (transportProperties), and bad PIMPLE pressureReference,
-# hydrostaticReference and airDamping entries (fvSolution). The good case runs (control).
+# hydrostaticReference, buoyancyPotential, buoyancyLayers and airDamping
+# entries (fvSolution). The good case runs (control).
 . "$RGIF_TESTS/testFunctions"
 
 cp -r "$RGIF_TESTS/solver/rigidBox" good
@@ -87,6 +88,14 @@ expectFatal badPressureRef "$fvs" "pressureReference" "atmosphere" "referenceCel
 newCase badHydrostaticRef
 foamDictionary -entry PIMPLE/hydrostaticReference -add surface badHydrostaticRef/$fvs > /dev/null
 expectFatal badHydrostaticRef "$fvs" "hydrostaticReference" "freeSurface" "origin"
+
+newCase badBuoyancy
+foamDictionary -entry PIMPLE/buoyancyPotential -add cellCentre badBuoyancy/$fvs > /dev/null
+expectFatal badBuoyancy "$fvs" "'buoyancyPotential'" "faceCentre" "freeSurface"
+
+newCase badBuoyancyLayers
+foamDictionary -entry PIMPLE/buoyancyLayers -add 0 badBuoyancyLayers/$fvs > /dev/null
+expectFatal badBuoyancyLayers "$fvs" "'buoyancyLayers'" ">= 1"
 
 newCase badDampingTime
 foamDictionary -entry PIMPLE/airDamping -add "{ timeScale 0; }" badDampingTime/$fvs > /dev/null

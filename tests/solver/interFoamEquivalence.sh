@@ -1,7 +1,8 @@
 #!/bin/bash
 # A frame at rest (omega 0, origin at 0 so gh = g.C as interFoam's with
 # hRef = 0) and no periodic patches: rotatingGranularInterFoam must give
-# interFoam's results. The packaged damBreak tutorial (laminar, 2268
+# interFoam's results with interFoam's buoyancy discretisation
+# (PIMPLE buoyancyPotential faceCentre). The packaged damBreak tutorial (laminar, 2268
 # cells) run for 0.05 s by both solvers, with its surface tension
 # (sigma = 0.07: OpenFOAM's interfaceProperties path) and with sigma = 0
 # (the lean path: interface normal only, no curvature): alpha, p_rgh, p
@@ -23,6 +24,9 @@ origin (0 0 0);
 axis   (0 0 1);
 omega  0;
 DICT
+# interFoam's buoyancy discretisation (gh at the face centres; the solver's
+# default takes it at the free surface, interfaceBuoyancy)
+foamDictionary -entry PIMPLE/buoyancyPotential -add faceCentre base/system/fvSolution > /dev/null
 runLogged log.blockMesh blockMesh -case base
 runLogged log.setFields setFields -case base
 
