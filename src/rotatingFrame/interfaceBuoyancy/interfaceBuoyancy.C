@@ -40,7 +40,7 @@ Foam::interfaceBuoyancy::interfaceBuoyancy
 )
 :
     alpha_(alpha),
-    mode_(potentialMode::freeSurface),
+    mode_(potentialMode::faceCentre),
     nLayers_(3)
 {
     read(pimpleDict);
@@ -60,14 +60,14 @@ void Foam::interfaceBuoyancy::read(const dictionary& pimpleDict)
             FatalIOErrorInFunction(pimpleDict)
                 << "Entry '" << key << "' in " << pimpleDict.name() << " is '"
                 << value << "': where the buoyancy flux takes gh, allowed: "
-                << "faceCentre (interFoam) or freeSurface (default)"
+                << "faceCentre (interFoam, default) or freeSurface"
                 << nl << exit(FatalIOError);
         }
         mode_ = potentialModeNames.get(value);
     }
     else
     {
-        mode_ = potentialMode::freeSurface;
+        mode_ = potentialMode::faceCentre;
     }
 
     nLayers_ = pimpleDict.lookupOrDefault<label>("buoyancyLayers", 3);

@@ -48,14 +48,18 @@ Description
     balances it exactly. Where the surface tilts, gh_s follows it: the
     buoyancy is the same force, taken at the surface.
 
-    buoyancyPotential faceCentre is interFoam's (and the thesis'): ghfB = ghf.
+    buoyancyPotential faceCentre (the default) is interFoam's and the
+    thesis': ghfB = ghf. freeSurface is an option under test: it quiets the
+    air of a drum (at rest 3.6 times, rotating 15-20 %), but on the
+    Bagnold incline it raises the L2 error at coarse layers (10 cells
+    1.2e-2 -> 8.8e-2, 20 cells 2.9e-3 -> 4.1e-2; doc/pressureReference.md).
 
 Usage
     system/fvSolution:
     \verbatim
     PIMPLE
     {
-        buoyancyPotential   freeSurface;    // or faceCentre
+        buoyancyPotential   faceCentre;     // or freeSurface
         buoyancyLayers      3;              // freeSurface: integer >= 1
     }
     \endverbatim
