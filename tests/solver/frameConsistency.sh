@@ -12,7 +12,8 @@
 # rolling regime after the first avalanche, which ends at about 1.9 s) must
 # agree: dynamic angle within 0.5 deg, mid-surface velocity within 3 %,
 # flowing-layer depth within one cell (D/60). Measured: -0.34 deg, -1.3 %,
-# -3.1 mm. Broken on purpose once: g(t) turned the wrong way stops the flow
+# -3.1 mm (axis references in both); with the drum's air reference,
+# -0.31 deg, -0.5 %, -3.1 mm. Broken on purpose once: g(t) turned the wrong way stops the flow
 # (u_mid 0); the Coriolis force with the wrong sign moves the angle by
 # 0.91 deg (fails). The centrifugal potential with the wrong sign passes:
 # at 5 rpm (Fr = 0.007) it is too weak to show here; solver.rigidRotation
@@ -32,7 +33,13 @@ common="--2d --n-across $n --beta 1 --end-time $T --write-interval $T \
 --observe-interval 5 --buoyancy-sngrad corrected"
 
 runLogged log.make.drum makeDrumCase $common --rpm 5 drum
-runLogged log.make.lab makeDrumCase $common --rpm 0 lab
+# The lab run keeps the pressure reference on the axis (referenceCell): its
+# moving wall drags the air under the bed (an artefact of the lab frame, see
+# above), and the air reference (pressureReference atmosphere, the drum
+# run's) would carry that air's dynamic pressure into the bed: lab u_mid
+# 0.636 instead of 0.671 m/s (-5 %); at half fill in the lab frame the
+# surface passes through the axis, where referenceCell is exact.
+runLogged log.make.lab makeDrumCase $common --rpm 0 --pressure-reference referenceCell lab
 runLogged log.writeCellCentres postProcess -case lab -func writeCellCentres -time 0
 runLogged log.labFrameInitialU python3 "$RGIF_TESTS/solver/frameConsistency/labFrameInitialU.py" lab "$omega"
 rm -f lab/0/C
