@@ -26,7 +26,9 @@ Description
 
     // The buoyancy's face potential (interfaceBuoyancy): gh of the free
     // surface near the face, or interFoam's ghf; pEqn uses it too
-    const surfaceScalarField ghfB(buoyancy.ghfB(gh, ghf));
+    // (a reference to ghf for faceCentre, no copy)
+    const tmp<surfaceScalarField> tghfB(buoyancy.ghfB(gh, ghf));
+    const surfaceScalarField& ghfB = tghfB();
 
     // Periodic body force rho gPar on the faces, rhof (gPar . Sf) (only
     // with gravity along translational cyclics); pEqn uses it too

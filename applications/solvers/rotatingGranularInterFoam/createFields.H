@@ -153,8 +153,16 @@ if (!frame.isStatic())
 // References of gh and p at the free surface (closed domains)
 freeSurfaceReference surfaceRef(alpha1, pimple.dict(), p_rgh.needReference());
 surfaceRef.writeInfo(Info);
-surfaceRef.updateGhRef(gh);
-surfaceRef.referenceGh(gh, ghf);
+{
+    const dimensionedScalar shift
+    (
+        "ghShift",
+        gh.dimensions(),
+        surfaceRef.updateGhRef(gh)
+    );
+    gh -= shift;
+    ghf -= shift;
+}
 
 volScalarField p
 (

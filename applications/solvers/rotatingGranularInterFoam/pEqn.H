@@ -7,7 +7,8 @@ Description
     Pressure equation in the balanced face-flux form of interFoam, static
     mesh. phig holds the face forces: surface tension (only when on),
     -ghfB snGrad(rho) (gravity normal to the periodic directions and the
-    centrifugal potential, ghfB from UEqn.H) and the periodic body force rhof (gPar . Sf).
+    centrifugal potential; ghfB from UEqn.H) and the periodic body force
+    rhof (gPar . Sf).
     p = p_rgh + rho gh, then referenced (referencePressure.H): p = 0 on the
     free surface, or p = pRefValue in the reference cell.
 \*---------------------------------------------------------------------------*/

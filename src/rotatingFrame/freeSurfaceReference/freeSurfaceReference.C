@@ -18,6 +18,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "freeSurfaceReference.H"
+#include "alphaCrossings.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -84,11 +85,6 @@ bool Foam::freeSurfaceReference::surfaceMean
     const scalar iso
 )
 {
-    const fvMesh& mesh = alpha.mesh();
-    const labelUList& own = mesh.owner();
-    const labelUList& nei = mesh.neighbour();
-    const scalarField& magSf = mesh.magSf();
-
     // Pass 0: moments of all crossings; pass 1: those within 2 standard
     // deviations of the mean (drops a pocket of air in the bed or a drop
     // of grains in the air, whose potential lies far from the surface's)
@@ -102,57 +98,21 @@ bool Foam::freeSurfaceReference::surfaceMean
         scalar sumWf = 0;
         scalar sumWff = 0;
 
-        auto add = [&](scalar aP, scalar aN, scalar fP, scalar fN, scalar w)
-        {
-            if ((aP - iso)*(aN - iso) < 0)
+        // A coupled face is visited from both sides: half each
+        forAllAlphaCrossings
+        (
+            alpha, f, iso,
+            [&](label, label N, scalar magSf, scalar fs)
             {
-                const scalar fs = fP + (iso - aP)/(aN - aP)*(fN - fP);
                 if (fs >= lower && fs <= upper)
                 {
+                    const scalar w = (N < 0 ? 0.5*magSf : magSf);
                     sumW += w;
                     sumWf += w*fs;
                     sumWff += w*sqr(fs);
                 }
             }
-        };
-
-        forAll(own, facei)
-        {
-            add
-            (
-                alpha[own[facei]], alpha[nei[facei]],
-                f[own[facei]], f[nei[facei]],
-                magSf[facei]
-            );
-        }
-
-        forAll(mesh.boundary(), patchi)
-        {
-            const fvPatch& pp = mesh.boundary()[patchi];
-
-            if (!pp.coupled())
-            {
-                continue;
-            }
-
-            const scalarField aP
-            (
-                alpha.boundaryField()[patchi].patchInternalField()
-            );
-            const scalarField aN
-            (
-                alpha.boundaryField()[patchi].patchNeighbourField()
-            );
-            const scalarField fP(f.boundaryField()[patchi].patchInternalField());
-            const scalarField fN(f.boundaryField()[patchi].patchNeighbourField());
-            const scalarField& pMagSf = pp.magSf();
-
-            // Each coupled face is seen from both sides: half each
-            forAll(pp, i)
-            {
-                add(aP[i], aN[i], fP[i], fN[i], 0.5*pMagSf[i]);
-            }
-        }
+        );
 
         reduce(sumW, sumOp<scalar>());
         reduce(sumWf, sumOp<scalar>());
@@ -261,23 +221,23 @@ void Foam::freeSurfaceReference::read(const dictionary& pimpleDict)
 }
 
 
-void Foam::freeSurfaceReference::updateGhRef(const volScalarField& gh0)
+Foam::scalar Foam::freeSurfaceReference::updateGhRef(const volScalarField& gh)
 {
     if (!potentialAtSurface())
     {
-        ghRef_ = 0;
-        return;
+        return 0;
     }
 
-    scalar mean = 0;
-    if (surfaceMean(alpha_, gh0, mean))
+    // gh is referenced to the current ghRef: its surface mean is the change
+    scalar shift = 0;
+    if (surfaceMean(alpha_, gh, shift))
     {
-        ghRef_ = mean;
+        ghRef_ += shift;
+        return shift;
     }
-    else
-    {
-        warnNoSurface("hydrostaticReference");
-    }
+
+    warnNoSurface("hydrostaticReference");
+    return 0;
 }
 
 

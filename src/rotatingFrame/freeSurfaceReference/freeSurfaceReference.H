@@ -226,9 +226,10 @@ public:
             return ghRef_;
         }
 
-        //- Update ghRef from the origin-referenced potential gh0 and the
-        //  current alpha; kept when there is no free surface
-        void updateGhRef(const volScalarField& gh0);
+        //- Update ghRef from gh (referenced to the current ghRef) and the
+        //  current alpha; returns the change, to be subtracted from gh and
+        //  ghf (0 when it does not apply or there is no free surface)
+        scalar updateGhRef(const volScalarField& gh);
 
         //- Subtract ghRef from gh and ghf (no-op unless at the surface)
         void referenceGh(volScalarField& gh, surfaceScalarField& ghf) const;

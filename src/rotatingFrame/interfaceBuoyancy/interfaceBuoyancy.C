@@ -20,6 +20,7 @@ License
 #include "interfaceBuoyancy.H"
 #include "zeroGradientFvPatchFields.H"
 #include "midPoint.H"
+#include "alphaCrossings.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -90,7 +91,6 @@ Foam::tmp<Foam::volScalarField> Foam::interfaceBuoyancy::surfacePotential
     const fvMesh& mesh = alpha_.mesh();
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
-    const scalarField& magSf = mesh.magSf();
     const scalar iso = 0.5;
 
     // Sums of the crossings' potential and weights per cell
@@ -117,50 +117,20 @@ Foam::tmp<Foam::volScalarField> Foam::interfaceBuoyancy::surfacePotential
     scalarField sumW(mesh.nCells(), Zero);
     scalarField& ghsI = ghs.primitiveFieldRef();
 
-    forAll(own, facei)
-    {
-        const label P = own[facei];
-        const label N = nei[facei];
-        const scalar aP = alpha_[P];
-        const scalar aN = alpha_[N];
-
-        if ((aP - iso)*(aN - iso) < 0)
+    forAllAlphaCrossings
+    (
+        alpha_, gh, iso,
+        [&](label P, label N, scalar magSf, scalar ghc)
         {
-            const scalar ghc = gh[P] + (iso - aP)/(aN - aP)*(gh[N] - gh[P]);
-            ghsI[P] += magSf[facei]*ghc;
-            ghsI[N] += magSf[facei]*ghc;
-            sumW[P] += magSf[facei];
-            sumW[N] += magSf[facei];
-        }
-    }
-
-    forAll(mesh.boundary(), patchi)
-    {
-        const fvPatch& pp = mesh.boundary()[patchi];
-
-        if (!pp.coupled())
-        {
-            continue;
-        }
-
-        const scalarField aP(alpha_.boundaryField()[patchi].patchInternalField());
-        const scalarField aN(alpha_.boundaryField()[patchi].patchNeighbourField());
-        const scalarField gP(gh.boundaryField()[patchi].patchInternalField());
-        const scalarField gN(gh.boundaryField()[patchi].patchNeighbourField());
-        const labelUList& faceCells = pp.faceCells();
-        const scalarField& pMagSf = pp.magSf();
-
-        forAll(pp, i)
-        {
-            if ((aP[i] - iso)*(aN[i] - iso) < 0)
+            ghsI[P] += magSf*ghc;
+            sumW[P] += magSf;
+            if (N >= 0)
             {
-                const scalar ghc =
-                    gP[i] + (iso - aP[i])/(aN[i] - aP[i])*(gN[i] - gP[i]);
-                ghsI[faceCells[i]] += pMagSf[i]*ghc;
-                sumW[faceCells[i]] += pMagSf[i];
+                ghsI[N] += magSf*ghc;
+                sumW[N] += magSf;
             }
         }
-    }
+    );
 
     scalarField& knownI = known.primitiveFieldRef();
     forAll(ghsI, celli)
@@ -255,7 +225,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::interfaceBuoyancy::ghfB
 {
     if (faceCentre())
     {
-        return tmp<surfaceScalarField>::New("ghfB", ghf);
+        return tmp<surfaceScalarField>(ghf);
     }
 
     tmp<surfaceScalarField> tghfB
