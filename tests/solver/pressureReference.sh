@@ -11,6 +11,7 @@
 # comparison is made before that.
 # Control: with pressureReference referenceCell the same moves shift p by
 # the hydrostatic head between the points (several hundred Pa).
+# Last, the potential reference: ghRef of a drum at rest is -g y_fill.
 . "$RGIF_TESTS/testFunctions"
 
 runLogged log.make makeDrumCase --2d --rpm 5 --fill 0.7 --n-across 40 \
@@ -65,4 +66,19 @@ d=$(compare controlAxis controlAir p)
 echo "control: referenceCell, axis vs air: p differs by $d of its maximum"
 awk -v d="$d" 'BEGIN { exit !(d > 1e-3) }' \
     || fail "control: moving the reference cell did not change p ($d): the check cannot tell"
+# The potential reference (hydrostaticReference freeSurface) is the
+# surface's: a drum at rest, fill 0.3, flat surface at y_fill, gh = -g y
+# there; the solver's ghRef after the first step must be -g y_fill within
+# a tenth of g times the cell size (the crossings interpolate alpha
+# linearly across the cut cells)
+runLogged log.make.rest makeDrumCase --2d --rpm 0 --fill 0.3 --n-across 40 \
+    --end-time 1e-4 rest
+yFill=$(sed -n 's/.*surface y_fill = \([-0-9.e]*\) m.*/\1/p' log.make.rest)
+[ -n "$yFill" ] || fail "no y_fill in makeDrumCase's output"
+(cd rest && runLogged log.rotatingGranularInterFoam rotatingGranularInterFoam)
+ghRef=$(sed -n 's/^Free surface potential ghRef = \([-0-9.e]*\) m2.*/\1/p' rest/log.rotatingGranularInterFoam | head -1)
+err=$(awk -v a="$ghRef" -v y="$yFill" 'BEGIN { printf "%.6g", a - (-9.81*y) }')
+checkLess "ghRef - (-g y_fill) at rest, fill 0.3 (m2/s2; y_fill $yFill m, ghRef $ghRef)" "$err" \
+    "$(awk 'BEGIN { printf "%.6g", 0.1*9.81*0.5/40 }')"
+
 echo "pressure reference: passed"
