@@ -22,7 +22,7 @@
 # velocity falls from 0.71 to 0.61 m/s (1 s means) while the drum frame's
 # stays at 0.71 .. 0.79 m/s, the angles still agree (23.2 .. 24.3 deg);
 # the cause, in the lab run that carries the bed through the mesh, is not
-# identified yet (README, known limits).
+# identified yet (doc/knownLimits.md).
 . "$RGIF_TESTS/testFunctions"
 
 n=60
