@@ -2,7 +2,8 @@
 # makeDrumCase rejects bad input: each case below must exit non-zero, with a
 # message naming the offending option, and must not write the case. An
 # existing case directory is never overwritten without --force (its marker
-# file must survive), and a good input then succeeds with --force.
+# file must survive), and a good input then succeeds with --force. Every
+# case written has an empty <case>.foam (ParaView's reader).
 . "$RGIF_TESTS/testFunctions"
 
 command -v makeDrumCase > /dev/null || fail "makeDrumCase is not on PATH"
@@ -84,3 +85,13 @@ echo "ok: existing case kept (no --force; bad input with --force)"
 makeDrumCase --no-mesh --force existing > out.log 2>&1 || { cat out.log; fail "--force failed"; }
 [ ! -f existing/marker ] && [ -f existing/system/blockMeshDict ] || fail "--force did not rewrite the case"
 echo "ok: --force rewrites the case"
+
+# Every case written gets an empty <case>.foam for ParaView (paraFoam -touch),
+# named after its directory (also when given with a trailing slash)
+for c in existing fast
+do
+    [ -f "$c/$c.foam" ] && [ ! -s "$c/$c.foam" ] || fail "makeDrumCase wrote no empty $c/$c.foam"
+done
+makeDrumCase --no-mesh sub/slashed/ > out.log 2>&1 || { cat out.log; fail "makeDrumCase sub/slashed/ failed"; }
+[ -f sub/slashed/slashed.foam ] || fail "makeDrumCase sub/slashed/ wrote no sub/slashed/slashed.foam"
+echo "ok: makeDrumCase writes the empty <case>.foam (existing.foam, fast.foam, slashed.foam)"
