@@ -7,8 +7,9 @@ file(GLOB rgifTutorialAllruns
 foreach(allrun ${rgifTutorialAllruns})
     get_filename_component(dir "${allrun}" DIRECTORY)
     get_filename_component(case "${dir}" NAME)
-    # the cases whose Allrun decomposes run 2 processes
-    file(STRINGS "${dir}/Allrun" parallelLines REGEX "^ *runParallel")
+    # the cases whose Allrun runs in parallel use 2 processes
+    file(STRINGS "${dir}/Allrun" parallelLines
+        REGEX "^ *(runParallel|foamRun .*-parallel)")
     if(parallelLines)
         rgif_test(tutorials.smoke.${case} smoke.sh TIMEOUT 300
             LABELS tutorials quick parallel PROCESSORS 2)

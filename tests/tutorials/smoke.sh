@@ -7,12 +7,18 @@
 # reaches in about 7 steps; one write at the end; drumObservables, when
 # present, evaluated every step so that its history and plots have data)
 # and runs its own Allrun. Checks:
+#   - the Allrun runs the solver with foamRun (a 'foamRun' line), and
+#     foamRun wrote log.<application>; with 'foamRun -parallel' also
+#     log.decomposePar, log.reconstructPar and processor0;
 #   - it meshes: constant/polyMesh/owner exists, log.checkMesh (if run)
 #     says 'Mesh OK.';
 #   - it starts and finishes: the solver log ends with 'End';
+#   - the case has <directory>.foam (case.foam) for ParaView;
 #   - no log holds 'FOAM FATAL' or 'FOAM aborting', no Python traceback;
 #   - bounded: alpha.grains of the written end time within
 #     [-1e-6, 1 + 1e-6], U finite (no nan/inf) and |U| below 100 m/s.
+#   - Allclean removes the results: the time directories, the logs,
+#     processor*, case.foam.
 # The meshes are the tutorials' own (at most about 11000 cells): cheap
 # enough for a few steps, so the cell counts are not reduced.
 #------------------------------------------------------------------------------
@@ -24,6 +30,9 @@ copyTutorial "rotatingGranularInterFoam/$name"
 cd case
 [ -x Allrun ] || fail "tutorial $name has no executable Allrun"
 [ -x Allclean ] || fail "tutorial $name has no executable Allclean"
+foamRunLine=$(grep -m1 -E "^[[:space:]]*foamRun([[:space:]]|$)" Allrun || true)
+[ -n "$foamRunLine" ] || fail "tutorial $name: its Allrun does not run the solver with foamRun"
+echo "ok: $name: the Allrun runs '$(echo $foamRunLine | sed 's/ *#.*//')'"
 
 cd system
 deltaT=$(foamDictionary -entry deltaT -value controlDict)
@@ -71,6 +80,20 @@ steps=$(grep -c "^Time = " "$log" || true)
 [ "$steps" -gt 0 ] || fail "$name: the solver made no time step ($log)"
 tail -n 5 "$log" | grep -q "^End" || fail "$name: the solver did not finish ('End' missing in $log)"
 echo "ok: $name: the solver ran $steps time steps and finished"
+grep -q "^foamRun: $application" log.Allrun \
+    || fail "$name: log.Allrun shows no foamRun run of $application"
+case "$foamRunLine" in
+*-parallel*)
+    for f in log.decomposePar log.reconstructPar processor0
+    do
+        [ -e "$f" ] || fail "$name: foamRun -parallel left no $f"
+    done
+    grep -q "^nProcs *: [2-9]" "$log" || fail "$name: $log is not of a parallel run"
+    echo "ok: $name: foamRun -parallel decomposed, ran on $(grep -m1 '^nProcs' "$log" | awk '{print $NF}') processes and reconstructed"
+    ;;
+esac
+[ -f case.foam ] || fail "$name: no case.foam (for ParaView) after Allrun"
+echo "ok: $name: case.foam for ParaView"
 
 # bounded fields at the last written time
 last=$(foamListTimes -latestTime 2>/dev/null | tail -n 1)
@@ -101,4 +124,6 @@ checkRange "$name |U| max (m/s)" "$(get UMax)" 0 100
 # Allclean restores the tutorial
 ./Allclean > /dev/null 2>&1 || fail "$name: Allclean failed"
 [ ! -d "$last" ] || fail "$name: Allclean left the time directory $last"
+left=$(ls -d log.* processor* *.foam 2>/dev/null | xargs)
+[ -z "$left" ] || fail "$name: Allclean left $left"
 echo "ok: $name: Allclean removed the results"
