@@ -80,7 +80,7 @@ steps=$(grep -c "^Time = " "$log" || true)
 [ "$steps" -gt 0 ] || fail "$name: the solver made no time step ($log)"
 tail -n 5 "$log" | grep -q "^End" || fail "$name: the solver did not finish ('End' missing in $log)"
 echo "ok: $name: the solver ran $steps time steps and finished"
-grep -q "^foamRun: $application" log.Allrun \
+grep -q "^foamRun: $application: Time = " log.Allrun \
     || fail "$name: log.Allrun shows no foamRun run of $application"
 case "$foamRunLine" in
 *-parallel*)
