@@ -394,6 +394,33 @@ class FaceTriangles:
         frac = _clipped_mean(ya, yb, yc)   # int_{y<yf}(y-yf) dA / A
         return np.bincount(self.cells, frac * self.ny_area, self.n_cells)
 
+    def centres(self):
+        """Centroid of every cell, exact for the triangulated faces
+        (divergence theorem: C_i V = sum int x_i^2 / 2 n_i dA, with
+        int f^2 dA = A/6 (fa^2 + fb^2 + fc^2 + fa fb + fb fc + fc fa) for a
+        linear f on a triangle); OpenFOAM's cell centres for planar faces."""
+        S = 0.5 * np.cross(self.b - self.a, self.c - self.a) \
+            * self.signs[:, None]
+        a, b, c = self.a, self.b, self.c
+        f2 = (a * a + b * b + c * c + a * b + b * c + c * a) / 6.0
+        out = np.empty((self.n_cells, 3))
+        for i in range(3):
+            out[:, i] = np.bincount(self.cells, 0.5 * S[:, i] * f2[:, i],
+                                    self.n_cells)
+        return out / self.volumes[:, None]
+
+    def extent(self, direction, origin=(0.0, 0.0, 0.0)):
+        """(smin, smax): the range of s = (x - origin) . direction over the
+        points of every cell."""
+        d = np.asarray(direction, float)
+        o = np.asarray(origin, float)
+        s = np.stack([(p - o) @ d for p in (self.a, self.b, self.c)], axis=1)
+        smin = np.full(self.n_cells, np.inf)
+        smax = np.full(self.n_cells, -np.inf)
+        np.minimum.at(smin, self.cells, s.min(axis=1))
+        np.maximum.at(smax, self.cells, s.max(axis=1))
+        return smin, smax
+
 
 def _clipped_mean(ya, yb, yc):
     """For triangles with vertex heights h = y - yf, the integral of
