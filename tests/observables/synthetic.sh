@@ -22,8 +22,10 @@ runLogged log.drumObservables postProcess -func drumObservables
 python3 "$RGIF_TESTS/observables/checkObservables.py" . \
     || fail "drumObservables output differs from the exact values"
 
-# Plots of the history, surfaces and profiles
-runLogged log.plot python3 "$RGIF_PROJECT_DIR/bin/plotDrumObservables" .
+# Plots of the history, surfaces and profiles (no U_lab in the synthetic
+# fields: no drumSection.png, tests/postProcessing)
+runLogged log.plot python3 "$RGIF_PROJECT_DIR/bin/plotDrumObservables" . \
+    -no-section
 for png in history surfaces profiles
 do
     [ -s "postProcessing/drumObservables/plots/$png.png" ] \
@@ -33,6 +35,7 @@ echo "ok: plots written"
 
 # The linear fit of the linear profile at t = 0.9 returns it exactly
 runLogged log.plot09 python3 "$RGIF_PROJECT_DIR/bin/plotDrumObservables" . \
+    -no-section \
     -time 0.9
 read uTop hLin <<< "$(python3 -c "
 import json
