@@ -23,7 +23,7 @@ python3 "$RGIF_TESTS/observables/checkObservables.py" . \
     || fail "drumObservables output differs from the exact values"
 
 # Plots of the history, surfaces and profiles (no U_lab in the synthetic
-# fields: no drumSection.png, tests/postProcessing)
+# fields: no drumSection.png, tests/plots)
 runLogged log.plot python3 "$RGIF_PROJECT_DIR/bin/plotDrumObservables" . \
     -no-section
 for png in history surfaces profiles
