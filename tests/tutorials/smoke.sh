@@ -124,6 +124,6 @@ checkRange "$name |U| max (m/s)" "$(get UMax)" 0 100
 # Allclean restores the tutorial
 ./Allclean > /dev/null 2>&1 || fail "$name: Allclean failed"
 [ ! -d "$last" ] || fail "$name: Allclean left the time directory $last"
-left=$(ls -d log.* processor* *.foam 2>/dev/null | xargs)
+left=$(ls -d log.* processor* *.foam 2> /dev/null | xargs || true)
 [ -z "$left" ] || fail "$name: Allclean left $left"
 echo "ok: $name: Allclean removed the results"
