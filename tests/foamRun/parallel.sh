@@ -13,6 +13,8 @@
 #     run by hand's (same decomposition), and no processor2;
 #   - a second run uses the existing decomposition (log.decomposePar
 #     unchanged); after 0/alpha.grains changes it decomposes again.
+#   - a hostfile system/machines (localhost slots=2) goes to mpirun with
+#     -hostfile and the environment (-x PATH ...), and the run ends.
 #------------------------------------------------------------------------------
 . "$RGIF_TESTS/testFunctions"
 . "$RGIF_TESTS/foamRun/foamRunFunctions"
@@ -87,3 +89,13 @@ grep -q "decomposePar -force (processor\* older than 0/alpha.grains" stale.out \
 [ "$(md5sum < noRec/log.decomposePar)" != "$sum" ] || fail "log.decomposePar was not rewritten"
 tail -n 3 noRec/log.rotatingGranularInterFoam | grep -q "^End" || fail "the re-decomposed run did not end"
 echo "ok: processor* older than 0/alpha.grains: decomposed again ($(grep -m1 decomposePar stale.out))"
+
+# A hostfile (as foamJob: hostfile, machines, system/hostfile, system/machines)
+cp -r drum hosts
+echo "localhost slots=2" > hosts/system/machines
+(cd hosts && foamRun -parallel -noReconstruct) > hosts.out 2>&1 \
+    || { cat hosts.out; fail "foamRun -parallel with system/machines failed"; }
+grep -q "^foamRun: mpirun -np 2 -hostfile system/machines -x PATH -x LD_LIBRARY_PATH .*rotatingGranularInterFoam -parallel" hosts.out \
+    || { cat hosts.out; fail "system/machines did not reach mpirun as -hostfile with the environment"; }
+tail -n 3 hosts/log.rotatingGranularInterFoam | grep -q "^End" || fail "the run with system/machines did not end"
+echo "ok: system/machines: $(grep -m1 '^foamRun: mpirun' hosts.out | cut -c10-100)"
