@@ -27,7 +27,19 @@ Description
     // The buoyancy's face potential (interfaceBuoyancy): gh of the free
     // surface near the face, or interFoam's ghf; pEqn uses it too
     // (a reference to ghf for faceCentre, no copy)
-    const tmp<surfaceScalarField> tghfB(buoyancy.ghfB(gh, ghf));
+    // (cutLevel takes the potential at the mesh points, referenced like gh)
+    const tmp<surfaceScalarField> tghfB
+    (
+        buoyancy.needsPointPotential()
+      ? buoyancy.ghfB
+        (
+            gh,
+            ghf,
+            frame.potential(mesh.points(), runTime.value(), gPerp)
+          - surfaceRef.ghRef()
+        )
+      : buoyancy.ghfB(gh, ghf)
+    );
     const surfaceScalarField& ghfB = tghfB();
 
     // Periodic body force rho gPar on the faces, rhof (gPar . Sf) (only

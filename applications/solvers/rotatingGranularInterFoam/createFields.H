@@ -150,16 +150,31 @@ if (!frame.isStatic())
 }
 
 
+// The buoyancy's face potential (PIMPLE buoyancyPotential)
+interfaceBuoyancy buoyancy(alpha1, pimple.dict());
+buoyancy.writeInfo(Info);
+if (buoyancy.needsPointPotential() && !frame.isStatic())
+{
+    WarningInFunction
+        << "PIMPLE buoyancyPotential cutLevel is verified for a drum at rest"
+        << " only: in a rotating drum (2D, 5 rpm, fills 0.3 and 0.5) it made"
+        << " the air faster than faceCentre (max |U| 4.0 and 10.3 m/s"
+        << " against 2.7 and 3.6; doc/pressureReference.md)" << endl;
+}
+
 // References of gh and p at the free surface (closed domains)
 freeSurfaceReference surfaceRef(alpha1, pimple.dict(), p_rgh.needReference());
 surfaceRef.writeInfo(Info);
+if (buoyancy.needsPointPotential() && !surfaceRef.potentialAtSurface())
 {
-    const dimensionedScalar shift
-    (
-        "ghShift",
-        gh.dimensions(),
-        surfaceRef.updateGhRef(gh)
-    );
+    WarningInFunction
+        << "PIMPLE buoyancyPotential cutLevel balances a surface at rest"
+        << " only when gh is referenced to it (hydrostaticReference"
+        << " freeSurface, closed domains)" << endl;
+}
+{
+    #include "surfacePotentialShift.H"
+    const dimensionedScalar shift("ghShift", gh.dimensions(), ghShift);
     gh -= shift;
     ghf -= shift;
 }
@@ -193,9 +208,6 @@ setRefCell
 mesh.setFluxRequired(p_rgh.name());
 mesh.setFluxRequired(alpha1.name());
 
-// The buoyancy's face potential (PIMPLE buoyancyPotential)
-interfaceBuoyancy buoyancy(alpha1, pimple.dict());
-buoyancy.writeInfo(Info);
 
 // Optional drag on the air (PIMPLE airDamping)
 airDamping damping(alpha1, rho2, pimple.dict());

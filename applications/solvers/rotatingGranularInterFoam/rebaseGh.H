@@ -13,12 +13,8 @@ if (surfaceRef.potentialAtSurface())
 {
     // gh and ghf move by a constant: p_rgh = p - rho gh follows without
     // re-evaluating the frame's potential
-    const dimensionedScalar shift
-    (
-        "ghShift",
-        gh.dimensions(),
-        surfaceRef.updateGhRef(gh)
-    );
+    #include "surfacePotentialShift.H"
+    const dimensionedScalar shift("ghShift", gh.dimensions(), ghShift);
     gh -= shift;
     ghf -= shift;
     p_rgh += rho*shift;

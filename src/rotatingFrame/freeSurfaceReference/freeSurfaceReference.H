@@ -221,6 +221,14 @@ public:
         }
 
         //- The current potential reference [m2/s2] (0 unless at the surface)
+        //- Move ghRef by a change measured elsewhere (e.g. the cut
+        //  cells' mean level); returns it
+        scalar shiftGhRef(const scalar change)
+        {
+            ghRef_ += change;
+            return change;
+        }
+
         scalar ghRef() const
         {
             return ghRef_;

@@ -21,6 +21,7 @@ License
 #include "zeroGradientFvPatchFields.H"
 #include "midPoint.H"
 #include "alphaCrossings.H"
+#include "isoCutCell.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -29,6 +30,7 @@ Foam::interfaceBuoyancy::potentialModeNames
 ({
     { potentialMode::faceCentre, "faceCentre" },
     { potentialMode::freeSurface, "freeSurface" },
+    { potentialMode::cutLevel, "cutLevel" },
 });
 
 
@@ -42,7 +44,8 @@ Foam::interfaceBuoyancy::interfaceBuoyancy
 :
     alpha_(alpha),
     mode_(potentialMode::faceCentre),
-    nLayers_(3)
+    nLayers_(3),
+    cutTolerance_(1e-6)
 {
     read(pimpleDict);
 }
@@ -61,7 +64,7 @@ void Foam::interfaceBuoyancy::read(const dictionary& pimpleDict)
             FatalIOErrorInFunction(pimpleDict)
                 << "Entry '" << key << "' in " << pimpleDict.name() << " is '"
                 << value << "': where the buoyancy flux takes gh, allowed: "
-                << "faceCentre (interFoam, default) or freeSurface"
+                << "faceCentre (interFoam, default), freeSurface or cutLevel"
                 << nl << exit(FatalIOError);
         }
         mode_ = potentialModeNames.get(value);
@@ -217,6 +220,161 @@ Foam::tmp<Foam::volScalarField> Foam::interfaceBuoyancy::surfacePotential
 }
 
 
+Foam::tmp<Foam::volScalarField> Foam::interfaceBuoyancy::cutLevels
+(
+    const volScalarField& gh,
+    const scalarField& ghPoints,
+    volScalarField& isCut,
+    scalarField& isoArea
+) const
+{
+    const fvMesh& mesh = alpha_.mesh();
+
+    tmp<volScalarField> tlevel
+    (
+        new volScalarField
+        (
+            IOobject("ghCutLevel", mesh.time().timeName(), mesh),
+            gh
+        )
+    );
+    volScalarField& level = tlevel.ref();
+    scalarField& levelI = level.primitiveFieldRef();
+    scalarField& cutI = isCut.primitiveFieldRef();
+    cutI = 0;
+    isoArea.setSize(mesh.nCells());
+    isoArea = 0;
+
+    // isoCutCell cuts a cell where the point field passes its iso-value;
+    // the grains lie where gh is larger (deeper in the potential)
+    scalarField f(ghPoints);
+    isoCutCell cutter(mesh, f);
+
+    const scalarField& a = alpha_.primitiveField();
+    forAll(a, celli)
+    {
+        if (a[celli] > cutTolerance_ && a[celli] < 1 - cutTolerance_)
+        {
+            cutter.vofCutCell(celli, a[celli], 1e-3*cutTolerance_, 100);
+            levelI[celli] = cutter.isoValue();
+            isoArea[celli] = mag(cutter.isoFaceArea());
+            cutI[celli] = 1;
+        }
+    }
+
+    level.correctBoundaryConditions();
+    isCut.correctBoundaryConditions();
+
+    return tlevel;
+}
+
+
+bool Foam::interfaceBuoyancy::meanCutLevel
+(
+    const volScalarField& gh,
+    const scalarField& ghPoints,
+    scalar& level
+) const
+{
+    const fvMesh& mesh = alpha_.mesh();
+    volScalarField isCut
+    (
+        IOobject("isCut", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    );
+    scalarField isoArea;
+    const tmp<volScalarField> tlevel(cutLevels(gh, ghPoints, isCut, isoArea));
+
+    scalar sumA = gSum(isoArea);
+    if (sumA <= 0)
+    {
+        return false;
+    }
+    level = gSum(isoArea*tlevel().primitiveField())/sumA;
+    return true;
+}
+
+
+Foam::tmp<Foam::surfaceScalarField> Foam::interfaceBuoyancy::cutLevelGhfB
+(
+    const volScalarField& gh,
+    const surfaceScalarField& ghf,
+    const scalarField& ghPoints
+) const
+{
+    const fvMesh& mesh = alpha_.mesh();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+
+    volScalarField isCut
+    (
+        IOobject("isCut", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    );
+    scalarField isoArea;
+    const tmp<volScalarField> tlevel(cutLevels(gh, ghPoints, isCut, isoArea));
+    const volScalarField& level = tlevel();
+
+    tmp<surfaceScalarField> tghfB(new surfaceScalarField("ghfB", ghf));
+    surfaceScalarField& ghfB = tghfB.ref();
+
+    // The face takes the cut cells' level (their mean when both are cut);
+    // faces between uncut cells keep their centre's potential
+    auto faceLevel = [](scalar cP, scalar lP, scalar cN, scalar lN, scalar g)
+    {
+        if (cP > 0.5 && cN > 0.5)
+        {
+            return 0.5*(lP + lN);
+        }
+        else if (cP > 0.5)
+        {
+            return lP;
+        }
+        else if (cN > 0.5)
+        {
+            return lN;
+        }
+        return g;
+    };
+
+    scalarField& ghfBI = ghfB.primitiveFieldRef();
+    forAll(own, facei)
+    {
+        const label P = own[facei];
+        const label N = nei[facei];
+        ghfBI[facei] = faceLevel
+        (
+            isCut[P], level[P], isCut[N], level[N], ghfBI[facei]
+        );
+    }
+
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& pp = mesh.boundary()[patchi];
+        if (!pp.coupled())
+        {
+            continue;
+        }
+        const scalarField cN(isCut.boundaryField()[patchi].patchNeighbourField());
+        const scalarField lN(level.boundaryField()[patchi].patchNeighbourField());
+        const labelUList& faceCells = pp.faceCells();
+        scalarField& pghfB = ghfB.boundaryFieldRef()[patchi];
+
+        forAll(pp, i)
+        {
+            const label P = faceCells[i];
+            pghfB[i] = faceLevel(isCut[P], level[P], cN[i], lN[i], pghfB[i]);
+        }
+    }
+
+    return tghfB;
+}
+
+
 Foam::tmp<Foam::surfaceScalarField> Foam::interfaceBuoyancy::ghfB
 (
     const volScalarField& gh,
@@ -226,6 +384,12 @@ Foam::tmp<Foam::surfaceScalarField> Foam::interfaceBuoyancy::ghfB
     if (faceCentre())
     {
         return tmp<surfaceScalarField>(ghf);
+    }
+    if (mode_ == potentialMode::cutLevel)
+    {
+        FatalErrorInFunction
+            << "buoyancyPotential cutLevel needs the potential at the mesh"
+            << " points (ghfB(gh, ghf, ghPoints))" << exit(FatalError);
     }
 
     tmp<surfaceScalarField> tghfB
@@ -243,6 +407,11 @@ void Foam::interfaceBuoyancy::writeInfo(Ostream& os) const
     if (faceCentre())
     {
         os  << " (gh at the face centres, interFoam's)" << nl;
+    }
+    else if (mode_ == potentialMode::cutLevel)
+    {
+        os  << " (gh of the level surface that cuts each interface cell at"
+            << " its volume fraction)" << nl;
     }
     else
     {

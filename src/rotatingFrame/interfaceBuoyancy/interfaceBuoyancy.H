@@ -48,6 +48,19 @@ Description
     balances it exactly. Where the surface tilts, gh_s follows it: the
     buoyancy is the same force, taken at the surface.
 
+    buoyancyPotential cutLevel takes, in every interface cell
+    (1e-6 < alpha < 1 - 1e-6), the potential of the level surface of gh that
+    cuts the cell at its volume fraction (OpenFOAM's isoCutCell on the
+    potential at the mesh points, exact on any polyhedron for a potential
+    linear in the cell): ghfB is that level on faces next to an interface
+    cell (the mean of the two when both are), ghf elsewhere. The solver
+    references gh to the iso-area-weighted mean of these levels
+    (hydrostaticReference freeSurface). A level surface then has one
+    potential, 0: the buoyancy flux vanishes and a drum at rest is balanced
+    to round-off wherever the surface cuts cells (2D and 3D, O-grid and
+    polyhedra, fills 0.2-0.8; tests/drumCase/restCutCells). Verified at
+    rest only: while rotating it made the air faster (the solver warns).
+
     buoyancyPotential faceCentre (the default) is interFoam's and the
     thesis': ghfB = ghf. freeSurface is an option under test: it quiets the
     air of a drum (at rest 3.6 times, rotating 15-20 %), but on the
@@ -59,7 +72,7 @@ Usage
     \verbatim
     PIMPLE
     {
-        buoyancyPotential   faceCentre;     // or freeSurface
+        buoyancyPotential   faceCentre;     // or freeSurface, cutLevel
         buoyancyLayers      3;              // freeSurface: integer >= 1
     }
     \endverbatim
@@ -93,7 +106,7 @@ class interfaceBuoyancy
 public:
 
     //- Where the buoyancy's potential is taken
-    enum class potentialMode { faceCentre, freeSurface };
+    enum class potentialMode { faceCentre, freeSurface, cutLevel };
 
     static const Enum<potentialMode> potentialModeNames;
 
@@ -110,8 +123,22 @@ private:
         //- Cells beyond the crossings that take the surface potential
         label nLayers_;
 
+        //- cutLevel: cells with tol < alpha < 1 - tol are interface cells
+        scalar cutTolerance_;
+
 
     // Private Member Functions
+
+        //- cutLevel: per interface cell the potential of the level surface
+        //  that cuts it at its volume fraction (gh elsewhere); isCut = 1 in
+        //  the interface cells
+        tmp<volScalarField> cutLevels
+        (
+            const volScalarField& gh,
+            const scalarField& ghPoints,
+            volScalarField& isCut,
+            scalarField& isoArea
+        ) const;
 
         //- No copy construct
         interfaceBuoyancy(const interfaceBuoyancy&) = delete;
@@ -153,6 +180,43 @@ public:
         (
             const volScalarField& gh,
             const surfaceScalarField& ghf
+        ) const;
+
+        //- The face potential, with the potential at the mesh points
+        //  (needed by cutLevel)
+        tmp<surfaceScalarField> ghfB
+        (
+            const volScalarField& gh,
+            const surfaceScalarField& ghf,
+            const scalarField& ghPoints
+        ) const
+        {
+            return mode_ == potentialMode::cutLevel
+                ? cutLevelGhfB(gh, ghf, ghPoints)
+                : ghfB(gh, ghf);
+        }
+
+        //- Does the face potential need the potential at the points?
+        bool needsPointPotential() const
+        {
+            return mode_ == potentialMode::cutLevel;
+        }
+
+        //- cutLevel: the iso-area-weighted mean level of the interface
+        //  cells (false when there is none)
+        bool meanCutLevel
+        (
+            const volScalarField& gh,
+            const scalarField& ghPoints,
+            scalar& level
+        ) const;
+
+        //- cutLevel's face potential
+        tmp<surfaceScalarField> cutLevelGhfB
+        (
+            const volScalarField& gh,
+            const surfaceScalarField& ghf,
+            const scalarField& ghPoints
         ) const;
 
         //- Log the settings

@@ -461,6 +461,23 @@ Foam::tmp<Foam::surfaceScalarField> Foam::rotatingFrame::ghf
 }
 
 
+Foam::tmp<Foam::scalarField> Foam::rotatingFrame::potential
+(
+    const pointField& x,
+    const scalar t,
+    const vector& gPotential
+) const
+{
+    const vectorField r(x - origin_);
+    tmp<scalarField> tphi(new scalarField(gPotential & r));
+    if (!static_)
+    {
+        tphi.ref() += 0.5*magSqr(omega(t) ^ r);
+    }
+    return tphi;
+}
+
+
 void Foam::rotatingFrame::calcGh
 (
     const scalar t,

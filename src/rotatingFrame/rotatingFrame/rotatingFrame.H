@@ -296,6 +296,14 @@ public:
                 const vector& gPotential
             ) const;
 
+            //- The same potential at the points x
+            tmp<scalarField> potential
+            (
+                const pointField& x,
+                const scalar t,
+                const vector& gPotential
+            ) const;
+
             //- Set gh and ghf (as above) at time t
             void calcGh
             (
