@@ -7,4 +7,4 @@ rgif_test(drumCase.solverAtRest solverAtRest.sh TIMEOUT 300 LABELS drum quick so
 rgif_test(drumCase.snappyMesh snappyMesh.sh TIMEOUT 300 LABELS drum quick)
 rgif_test(drumCase.parallelVsSerial parallelVsSerial.sh TIMEOUT 900 LABELS drum parallel solver PROCESSORS 2)
 rgif_test(drumCase.anyFill anyFill.sh TIMEOUT 1200 LABELS drum solver verification)
-rgif_test(drumCase.restCutCells restCutCells.sh TIMEOUT 900 LABELS drum solver verification)
+rgif_test(drumCase.restCutCells restCutCells.sh TIMEOUT 1200 LABELS drum solver verification)

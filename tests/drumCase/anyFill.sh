@@ -8,15 +8,19 @@
 #   - the pressure of the air next to the free surface is on average within
 #     rho_air g D (4.9 Pa) of zero (the atmosphere is the reference); its
 #     largest value is printed, not asserted: the spurious air currents
-#     (still 2-3 times the grains' speed, an open item) add their dynamic
+#     (1.1-1.7 times the grains' speed at fills 0.3 and 0.5, below) add their dynamic
 #     pressure, up to 7 Pa at fill 0.2;
 # and the dynamic angle at the centre plane over 2-3 s lies above the
 # static angle atan(mu_s) = 20.0 deg.
 # Control: the thesis' references (referenceCell on the axis, gh from the
 # origin) at fill 0.7 put p <= 0 into the bed (128 of 611 deep cells when
 # written) and must fail the first check, or the check proves nothing.
-# The air/grain speed ratio is printed (not asserted here: see the
-# solver's README, "Air").
+# The air: max lab-frame air speed / max grain speed at 3 s at fills 0.3
+# and 0.5 must be at most 2 with the standard preset's air viscosity
+# (1e-2 m2/s; measured 1.68 and 1.14). That is not the issue's goal of 1:
+# the spurious currents at the tilted surface are damped, not removed (the
+# solver's README, "The air while rotating"). Control: the thesis' air
+# (1.48e-5 m2/s) at fill 0.3 must exceed 2.5 (measured 3.09).
 . "$RGIF_TESTS/testFunctions"
 
 n=40
@@ -29,7 +33,7 @@ run()
     local case="$1" fill="$2" kv
     shift 2
     runLogged "log.make.$case" makeDrumCase --2d --rpm 5 --fill "$fill" \
-        --n-across $n --end-time 3 --write-interval 3 "$case"
+        --n-across $n --end-time 3 --write-interval 3 ${MAKE_OPTIONS:-} "$case"
     for kv in "$@"
     do
         foamDictionary -entry "PIMPLE/${kv%%=*}" -set "${kv#*=}" \
@@ -66,7 +70,16 @@ do
     checkLess "fill $fill: grain cells > 2 cells deep with p <= 0" "$(value $case pNegDeep)" 0
     checkLess "fill $fill: mean |p| of the air at the surface (Pa)" "$(value $case pSurfAir)" "$(value $case pSurfTol)"
     checkRange "fill $fill: theta at the centre over 2-3 s (deg)" "$(thetaMean $case)" "$thetaStatic" 90
+    case $fill in
+        0.3|0.5) checkLess "fill $fill: air/grain speed ratio at 3 s" "$(value $case ratio)" 2 ;;
+    esac
 done
+
+MAKE_OPTIONS="--nu-air 1.48e-5" run thesisAir0.3 0.3
+ratio=$(value thesisAir0.3 ratio)
+echo "control (thesis air viscosity, fill 0.3): air/grain speed ratio $ratio"
+awk -v r="$ratio" 'BEGIN { exit !(r > 2.5) }' \
+    || fail "control: the thesis' air gave an air/grain ratio of $ratio: the ratio check cannot tell"
 
 run control0.7 0.7 pressureReference=referenceCell hydrostaticReference=origin
 neg=$(value control0.7 pNegDeep)

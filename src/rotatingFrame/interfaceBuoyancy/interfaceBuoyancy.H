@@ -49,17 +49,23 @@ Description
     buoyancy is the same force, taken at the surface.
 
     buoyancyPotential cutLevel takes, in every interface cell
-    (1e-6 < alpha < 1 - 1e-6), the potential of the level surface of gh that
-    cuts the cell at its volume fraction (OpenFOAM's isoCutCell on the
-    potential at the mesh points, exact on any polyhedron for a potential
-    linear in the cell): ghfB is that level on faces next to an interface
-    cell (the mean of the two when both are), ghf elsewhere. The solver
-    references gh to the iso-area-weighted mean of these levels
-    (hydrostaticReference freeSurface). A level surface then has one
-    potential, 0: the buoyancy flux vanishes and a drum at rest is balanced
-    to round-off wherever the surface cuts cells (2D and 3D, O-grid and
-    polyhedra, fills 0.2-0.8; tests/drumCase/restCutCells). Verified at
-    rest only: while rotating it made the air faster (the solver warns).
+    (1e-6 < alpha < 1 - 1e-6), the level of gh whose level surface cuts the
+    cell at its volume fraction: with gh at the mesh points and its gradient
+    G fitted to them (exact for a potential linear across the cell), the
+    volume where gh > level is the flux of max(gh - level, 0) G/|G|^2
+    through the cell's faces, triangulated about their point averages (the
+    decomposition of OpenFOAM's face areas and of makeDrumCase's exact
+    fill), and the level is found by bisection. (OpenFOAM's isoCutCell
+    triangulates warped faces differently and left a 3D polyhedral drum
+    off balance by 1e-4 m/s at the first step.) ghfB is that level on
+    faces next to an interface cell (the mean of the two when both are),
+    ghf elsewhere, and the solver references gh to the area-weighted mean
+    of the levels (hydrostaticReference freeSurface). A level surface then
+    has one potential, 0: the buoyancy flux vanishes and a drum at rest is
+    balanced to round-off wherever the surface cuts cells (2D and 3D,
+    O-grid and polyhedra, fills 0.2-0.8; tests/drumCase/restCutCells).
+    Verified at rest only: while rotating it made the air faster (the
+    solver warns).
 
     buoyancyPotential faceCentre (the default) is interFoam's and the
     thesis': ghfB = ghf. freeSurface is an option under test: it quiets the
