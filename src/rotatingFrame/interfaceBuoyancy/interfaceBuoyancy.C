@@ -422,6 +422,20 @@ Foam::tmp<Foam::volScalarField> Foam::interfaceBuoyancy::cutLevels
 }
 
 
+Foam::tmp<Foam::volScalarField>
+Foam::interfaceBuoyancy::interfaceCellFlags() const
+{
+    const fvMesh& mesh = alpha_.mesh();
+    return tmp<volScalarField>::New
+    (
+        IOobject("isCut", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    );
+}
+
+
 bool Foam::interfaceBuoyancy::meanCutLevel
 (
     const volScalarField& gh,
@@ -429,14 +443,8 @@ bool Foam::interfaceBuoyancy::meanCutLevel
     scalar& level
 ) const
 {
-    const fvMesh& mesh = alpha_.mesh();
-    volScalarField isCut
-    (
-        IOobject("isCut", mesh.time().timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimless, Zero),
-        zeroGradientFvPatchScalarField::typeName
-    );
+    tmp<volScalarField> tisCut(interfaceCellFlags());
+    volScalarField& isCut = tisCut.ref();
     scalarField isoArea;
     const tmp<volScalarField> tlevel(cutLevels(gh, ghPoints, isCut, isoArea));
 
@@ -461,13 +469,8 @@ Foam::tmp<Foam::surfaceScalarField> Foam::interfaceBuoyancy::cutLevelGhfB
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
 
-    volScalarField isCut
-    (
-        IOobject("isCut", mesh.time().timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimless, Zero),
-        zeroGradientFvPatchScalarField::typeName
-    );
+    tmp<volScalarField> tisCut(interfaceCellFlags());
+    volScalarField& isCut = tisCut.ref();
     scalarField isoArea;
     const tmp<volScalarField> tlevel(cutLevels(gh, ghPoints, isCut, isoArea));
     const volScalarField& level = tlevel();

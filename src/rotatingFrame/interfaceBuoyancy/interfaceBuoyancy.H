@@ -135,6 +135,9 @@ private:
 
     // Private Member Functions
 
+        //- A zero cell field for the interface-cell flags
+        tmp<volScalarField> interfaceCellFlags() const;
+
         //- cutLevel: per interface cell the potential of the level surface
         //  that cuts it at its volume fraction (gh elsewhere); isCut = 1 in
         //  the interface cells
