@@ -15,8 +15,10 @@
 # 1e-6 m/s (measured 2e-13 to 2e-12), except the 3D polyhedral drum at
 # fill 0.7: balanced at the first step (1.5e-15 m/s), it settles at a
 # steady 4.4e-5 m/s in an air cell at the wall and the symmetry plane from
-# 0.18 s on (not explained yet); its limit is 1e-4 m/s, 7000 times below
-# the 0.71 m/s of the first version.
+# 0.18 s on; it is the slip of the wall (partialSlip, beta 0.1): with
+# beta 0.5 it is 1.3e-6, with no slip (beta 1) 1.4e-13, full slip 4.6e-5
+# (0.3 s runs). Its limit is 1e-4 m/s, 7000 times below the 0.71 m/s of the
+# first version.
 # Controls, or the checks prove nothing (0.2 s each, fill 0.3):
 #   - interFoam's face-centre buoyancy (faceCentre): > 1e-2 m/s
 #     (measured 0.5 m/s over 1 s);
