@@ -19,7 +19,10 @@
 . "$RGIF_TESTS/testFunctions"
 . "$RGIF_TESTS/reliability/reliabilityFunctions"
 
-makeDrum base --end-time 1
+# The thesis' air (1.48e-5 m2/s): its spurious currents give the absurd
+# fixed step below a Courant number of thousands; the standard preset's
+# viscous air (1e-2) keeps them small enough for that step to run through
+makeDrum base --end-time 1 --nu-air 1.48e-5
 setEntry base system/controlDict adjustTimeStep no
 setEntry base system/controlDict writeControl timeStep
 setEntry base system/controlDict writeInterval 1

@@ -29,8 +29,12 @@ n=60
 T=4
 T0=2
 omega=0.5235987756          # 5 rpm
+# The thesis' air (1.48e-5 m2/s) in both runs: the lab run's moving wall
+# drags the air under the bed, and the standard preset's viscous air
+# (1e-2) makes that drag load the bed (lab u_mid 0.571 against the drum
+# frame's 0.663 m/s, -14 %); the comparison is of the frames, not of the air
 common="--2d --n-across $n --beta 1 --end-time $T --write-interval $T \
---observe-interval 5 --buoyancy-sngrad corrected"
+--observe-interval 5 --buoyancy-sngrad corrected --nu-air 1.48e-5"
 
 runLogged log.make.drum makeDrumCase $common --rpm 5 drum
 # The lab run keeps the pressure reference on the axis (referenceCell): its
