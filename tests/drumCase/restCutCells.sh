@@ -24,7 +24,7 @@
 #     (measured 0.5 m/s over 1 s);
 #   - the corrected viscous laplacian with cutLevel: > 1e-2 m/s
 #     (the growing mode, ~1 m/s).
-# And a rotating drum with cutLevel warns (it made the air faster there).
+# And a rotating drum, or one whose wall moves, with cutLevel warns.
 . "$RGIF_TESTS/testFunctions"
 
 limit=1e-6
@@ -108,4 +108,13 @@ runLogged log.make.rotating makeDrumCase --2d --n-across 20 --rpm 5 \
 grep -q "cutLevel is verified for a drum at rest" rotating/log.rotatingGranularInterFoam \
     || fail "a rotating drum with cutLevel ran without the warning"
 echo "ok: cutLevel in a rotating drum warns"
+# ... and in a drum at Omega = 0 whose wall moves (a laboratory-frame run)
+runLogged log.make.movingWall makeDrumCase --2d --n-across 20 --rpm 0 \
+    --end-time 0.002 --write-interval 0.002 movingWall
+foamDictionary -entry boundaryField/wall \
+    -set "{ type fixedValue; value uniform (0 0.001 0); }" movingWall/0.orig/U > /dev/null
+(cd movingWall && ./Allrun > /dev/null 2>&1) || true
+grep -q "a boundary of U moves" movingWall/log.rotatingGranularInterFoam \
+    || fail "a drum with a moving wall and cutLevel ran without the warning"
+echo "ok: cutLevel with a moving wall warns"
 echo "drum at rest with cut cells: passed"

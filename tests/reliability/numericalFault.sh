@@ -82,7 +82,7 @@ done
 # then continued with the absurd fixed step: it stops at the first step
 # after 0.05 (not written), 0.05 stays the latest time
 name=courantMidRun
-makeDrum $name --end-time 0.05 --write-interval 0.05
+makeDrum $name --end-time 0.05 --write-interval 0.05 --nu-air 1.48e-5
 runLogged log.$name.start rotatingGranularInterFoam -case $name
 [ "$(timeDirs $name | tail -1)" = 0.05 ] || fail "$name: the start wrote no 0.05"
 setEntry $name system/controlDict adjustTimeStep no

@@ -43,7 +43,11 @@ runLogged log.make.drum makeDrumCase $common --rpm 5 drum
 # run's) would carry that air's dynamic pressure into the bed: lab u_mid
 # 0.636 instead of 0.671 m/s (-5 %); at half fill in the lab frame the
 # surface passes through the axis, where referenceCell is exact.
-runLogged log.make.lab makeDrumCase $common --rpm 0 --pressure-reference referenceCell lab
+# At Omega = 0 makeDrumCase writes the settings of a drum at rest
+# (buoyancyPotential cutLevel, the uncorrected viscous laplacian); the lab
+# run rotates its wall, so it takes the rotating drum's (the drum run's)
+runLogged log.make.lab makeDrumCase $common --rpm 0 --pressure-reference referenceCell \
+    --buoyancy-potential faceCentre --viscous-laplacian corrected lab
 runLogged log.writeCellCentres postProcess -case lab -func writeCellCentres -time 0
 runLogged log.labFrameInitialU python3 "$RGIF_TESTS/solver/frameConsistency/labFrameInitialU.py" lab "$omega"
 rm -f lab/0/C

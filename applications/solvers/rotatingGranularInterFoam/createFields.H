@@ -153,6 +153,27 @@ if (!frame.isStatic())
 // The buoyancy's face potential (PIMPLE buoyancyPotential)
 interfaceBuoyancy buoyancy(alpha1, pimple.dict());
 buoyancy.writeInfo(Info);
+if (buoyancy.needsPointPotential())
+{
+    // A moving wall (a laboratory-frame drum) drives a flow: not a drum at
+    // rest either
+    scalar maxWallU = 0;
+    forAll(U.boundaryField(), patchi)
+    {
+        if (!U.boundaryField()[patchi].coupled())
+        {
+            maxWallU = max(maxWallU, max(mag(U.boundaryField()[patchi])));
+        }
+    }
+    reduce(maxWallU, maxOp<scalar>());
+    if (maxWallU > 1e-6)
+    {
+        WarningInFunction
+            << "PIMPLE buoyancyPotential cutLevel is verified for a drum at"
+            << " rest only: a boundary of U moves (max |U| " << maxWallU
+            << " m/s); use faceCentre (doc/pressureReference.md)" << endl;
+    }
+}
 if (buoyancy.needsPointPotential() && !frame.isStatic())
 {
     WarningInFunction
