@@ -50,15 +50,9 @@ class SectionError(Exception):
 # Case data
 # ---------------------------------------------------------------------------
 
-def written_times(case):
-    """Time directories of the case that hold fields (0 included)."""
-    return [t for t in foamCase.time_dirs(case)
-            if os.path.isdir(os.path.join(case, t))]
-
-
 def pick_time(case, time=None):
     """The last written time, or the written time nearest `time`."""
-    times = written_times(case)
+    times = foamCase.time_dirs(case)
     if not times:
         procs = [d for d in os.listdir(case) if d.startswith("processor")]
         hint = " (the case is decomposed: run reconstructPar)" if procs else ""
@@ -158,22 +152,12 @@ def lab_gravity(case):
     return np.array([float(x) for x in m.group(1).split()])
 
 
-def drum_parameters(case):
-    """The entries of system/drumParameters (written by makeDrumCase) as
-    text, {} without the file."""
-    path = os.path.join(case, "system", "drumParameters")
-    if not os.path.isfile(path):
-        return {}
-    with open(path) as f:
-        return dict(re.findall(r"^(\w+)\s+([^;\s]+);", f.read(), re.M))
-
-
 def section_outline(case, axis, R):
     """The drum's cross-section about the axis in the drum frame (x, y) as
     a closed polygon: drumMesh.drum_section with the lifters of
     system/drumParameters, or the circle of radius R (the mesh's) for a
     case without them or an axis other than z."""
-    P = drum_parameters(case)
+    P = foamCase.drum_parameters(case)
     if abs(abs(axis[2]) - 1) < 1e-9 and "D" in P:
         try:
             poly = drumMesh.drum_section(

@@ -42,3 +42,13 @@ def time_dirs(case):
         if os.path.isdir(os.path.join(case, name)):
             times.append((value, name))
     return [name for _, name in sorted(times)]
+
+
+def drum_parameters(case):
+    """The entries of system/drumParameters (written by makeDrumCase) as
+    text, {} without the file."""
+    path = os.path.join(case, "system", "drumParameters")
+    if not os.path.isfile(path):
+        return {}
+    with open(path) as f:
+        return dict(re.findall(r"^(\w+)\s+([^;\s]+);", f.read(), re.M))
