@@ -17,10 +17,18 @@
 # written) and must fail the first check, or the check proves nothing.
 # The air: max lab-frame air speed / max grain speed at 3 s at fills 0.3
 # and 0.5 must be at most 2 with the standard preset's air viscosity
-# (1e-2 m2/s; measured 1.68 and 1.14). That is not the issue's goal of 1:
-# the spurious currents at the tilted surface are damped, not removed (the
-# solver's README, "The air while rotating"). Control: the thesis' air
-# (1.48e-5 m2/s) at fill 0.3 must exceed 2.5 (measured 3.09).
+# (1e-2 m2/s; measured 1.68 and 1.14), and at most 1 in the air body
+# farther than 3.5 cells from every grain cell (measured 0.96 and 0.81).
+# The issue's goal of 1 over all the air is not met on 40 cells: the
+# fastest air sits within 2-3 cells of the surface, where the top of the
+# grains' own velocity profile lies in the diffuse interface; the ratio
+# falls with the mesh (fill 0.3: 1.68 / 1.30 / 1.21 at 40 / 60 / 80
+# across), and the drags on the air we measured either leave it above 1
+# or slow the bed's surface by 14-70 % (doc/pressureReference.md). At
+# fill 0.2 the air body is faster too (2.6; printed, not asserted).
+# Control: the thesis' air
+# (1.48e-5 m2/s) at fill 0.3 must exceed 2.5 (measured 3.09 and 2.80) and
+# exceed 1 in the air body (measured 2.80), or the checks cannot tell.
 . "$RGIF_TESTS/testFunctions"
 
 n=40
@@ -71,15 +79,21 @@ do
     checkLess "fill $fill: mean |p| of the air at the surface (Pa)" "$(value $case pSurfAir)" "$(value $case pSurfTol)"
     checkRange "fill $fill: theta at the centre over 2-3 s (deg)" "$(thetaMean $case)" "$thetaStatic" 90
     case $fill in
-        0.3|0.5) checkLess "fill $fill: air/grain speed ratio at 3 s" "$(value $case ratio)" 2 ;;
+        0.3|0.5)
+            checkLess "fill $fill: air/grain speed ratio at 3 s" "$(value $case ratio)" 2
+            checkLess "fill $fill: air/grain speed ratio at 3 s, air > 3.5 cells from the grains" "$(value $case ratioFar)" 1
+            ;;
     esac
 done
 
 MAKE_OPTIONS="--nu-air 1.48e-5" run thesisAir0.3 0.3
 ratio=$(value thesisAir0.3 ratio)
-echo "control (thesis air viscosity, fill 0.3): air/grain speed ratio $ratio"
+ratioFar=$(value thesisAir0.3 ratioFar)
+echo "control (thesis air viscosity, fill 0.3): air/grain speed ratio $ratio, $ratioFar in the air body"
 awk -v r="$ratio" 'BEGIN { exit !(r > 2.5) }' \
     || fail "control: the thesis' air gave an air/grain ratio of $ratio: the ratio check cannot tell"
+awk -v r="$ratioFar" 'BEGIN { exit !(r > 1) }' \
+    || fail "control: the thesis' air gave an air/grain ratio of $ratioFar in the air body: that check cannot tell"
 
 run control0.7 0.7 pressureReference=referenceCell hydrostaticReference=origin
 neg=$(value control0.7 pNegDeep)

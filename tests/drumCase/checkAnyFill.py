@@ -12,6 +12,10 @@ Prints, one per line, "name value":
   pSurfAirMax  the largest |p| there
   pSurfTol   rho_air g D, the tolerance of pSurfAir
   ratio      max lab-frame air speed (alpha < 0.5) / max grain speed
+  ratioFar   the same over the air farther than 3.5 DX from every grain
+             cell: the air body, without the 2-3 cells next to the surface
+             where the top of the grains' own velocity profile lies in the
+             diffuse interface (doc/pressureReference.md)
 Cell centres come from postProcess -func writeCellCentres (written first).
 """
 import os
@@ -68,3 +72,5 @@ print("pSurfAirMax %.6g" % pAbs.max())
 print("pSurfTol %.6g" % (rho_air*g*D))
 speed = np.linalg.norm(U, axis=1)
 print("ratio %.6g" % (speed[notGrains].max()/speed[grains].max()))
+far = nearest(C[notGrains], C[grains]) > 3.5*dx
+print("ratioFar %.6g" % (speed[notGrains][far].max()/speed[grains].max()))
