@@ -17,7 +17,8 @@ import os
 import numpy as np
 
 COLUMNS = ["time", "theta_centre", "theta_wall", "h_centre", "h_wall",
-           "u_mid_centre", "u_mid_wall"]
+           "u_mid_centre", "u_mid_wall", "u_abs_centre", "u_abs_wall",
+           "u_axial_centre", "u_axial_wall"]
 
 
 def _is_number(name):
@@ -55,7 +56,11 @@ def history(out):
         data = np.loadtxt(f, comments="#", ndmin=2)
         if data.size == 0:
             continue
-        rows = np.vstack([rows[rows[:, 0] < data[0, 0]], data])
+        # Files of earlier versions have the first 7 columns only
+        full = np.full((len(data), len(COLUMNS)), np.nan)
+        n = min(data.shape[1], len(COLUMNS))
+        full[:, :n] = data[:, :n]
+        rows = np.vstack([rows[rows[:, 0] < full[0, 0]], full])
     return {c: rows[:, j] for j, c in enumerate(COLUMNS)}
 
 

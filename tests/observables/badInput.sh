@@ -37,6 +37,9 @@ fitFraction 1.5
 nSamples 5
 nSamples 20.5
 averageWindow 0
+nBatches 3
+nBatches 4.5
+nBatches 1001
 nLayers -1
 nLayers 2.5
 interpolationScheme foo

@@ -20,7 +20,11 @@ from constant/rotatingFrameProperties, axis z through the origin):
 - I = i0 + i1 d (inertial number, linear).
 
 --blob adds a drop of grains in the air (alpha = 1 in a disc), --bubble
-an air pocket in the bed (alpha = 0 in a disc).
+an air pocket in the bed (alpha = 0 in a disc). --bump A,W raises the
+surface by A exp(-(s/W)^2), s the distance along the surface from the
+normal line through the axis, and the velocity follows the local depth
+(its zero lies h0 below the raised surface). --u-normal and --u-axial add
+constant lab-frame components along the surface normal and the axis.
 At the time --rigid the drum-frame U is zero (rigid rotation with the drum).
 The expected observables go to CASE/expected.json.
 """
@@ -76,6 +80,12 @@ def main():
     p.add_argument("--blob", default=None,
                    help="x,y,r: a drop of grains (alpha = 1) of radius r "
                    "at the lab point (x, y)")
+    p.add_argument("--bump", default=None,
+                   help="A,W: the surface raised by A exp(-(s/W)^2) (m)")
+    p.add_argument("--u-normal", type=float, default=0.0,
+                   help="constant lab velocity along the surface normal")
+    p.add_argument("--u-axial", type=float, default=0.0,
+                   help="constant lab velocity along the axis")
     p.add_argument("--bubble", default=None,
                    help="x,y,r: an air pocket (alpha = 0) of radius r at the "
                    "lab point (x, y)")
@@ -102,14 +112,19 @@ def main():
               "    centrePlane { type symmetry; }")
 
     times = [float(t) for t in a.times.split(",") if t] + [a.rigid]
+    bumpA, bumpW = (float(v) for v in a.bump.split(",")) if a.bump \
+        else (0.0, 1.0)
+    u_surf = a.au * a.h0
     expected = {"angle": a.angle, "lambda": lam, "h0": a.h0,
-                "u_mid": a.au * a.h0, "omega": omega, "times": {}}
+                "u_mid": u_surf, "omega": omega, "bump": bumpA,
+                "u_axial": a.u_axial, "times": {}}
     for t in times:
         th = omega * t
         R = np.array([[math.cos(th), -math.sin(th), 0],
                       [math.sin(th), math.cos(th), 0], [0, 0, 1.0]])
         xl = C @ R.T                           # lab positions
-        eta = xl @ n - lam                     # height above the surface
+        # height above the (local) surface
+        eta = xl @ n - lam - bumpA * np.exp(-((xl @ t_down) / bumpW)**2)
         alpha = np.clip(0.5 - eta / a.delta, 0.0, 1.0)
         if a.blob:
             bx, by, br = (float(v) for v in a.blob.split(","))
@@ -120,11 +135,20 @@ def main():
         depth = -eta
         if t == a.rigid:
             U = np.zeros_like(C)
-            exp = {"theta": a.angle, "h": lam, "u_mid": omega * lam}
+            # rigid rotation: zero at the axis, the local surface lam + A
+            # above it
+            exp = {"theta": a.angle, "h": lam + bumpA,
+                   "u_mid": omega * (lam + bumpA),
+                   "u_abs": omega * (lam + bumpA), "u_axial": 0.0}
         else:
-            ul = a.au * (a.h0 - depth)[:, None] * t_down[None, :]
+            ul = a.au * (a.h0 - depth)[:, None] * t_down[None, :] \
+                + a.u_normal * n[None, :] \
+                + a.u_axial * np.array([0.0, 0.0, 1.0])[None, :]
             U = ul @ R - np.cross(wvec, C)     # R^T u_lab - w x r
-            exp = {"theta": a.angle, "h": a.h0, "u_mid": a.au * a.h0}
+            exp = {"theta": a.angle, "h": a.h0, "u_mid": u_surf,
+                   "u_abs": math.sqrt(u_surf**2 + a.u_normal**2
+                                      + a.u_axial**2),
+                   "u_axial": a.u_axial}
         I = 0.1 + 5.0 * depth
         name = "%g" % t
         d = os.path.join(a.case, name)

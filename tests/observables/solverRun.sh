@@ -110,6 +110,7 @@ check("profile rows", len(p["d"]), 200, 1)
 s = dob.summary(out)
 check("summary windowSamples (t = 0.08, 0.1)", s["windowSamples"], 2, 0)
 check("summary windowEnd", s["windowEnd"], 0.1, 1e-12)
+# two samples: each stands for half the span, the plain mean
 check("summary theta_centre mean", s["theta_centre"]["mean"],
       np.mean(h["theta_centre"][-2:]), 1e-9)
 check("summary theta_centre std", s["theta_centre"]["std"],
@@ -121,7 +122,9 @@ PYEOF
 
 # Restart from t = 0.1 to 0.16 with a window of 0.01 rev (0.06 s): the
 # summary must average the row t = 0.1 of the first run's history with the
-# new rows 0.12, 0.14, 0.15 (write time), 0.16
+# new rows 0.12, 0.14, 0.15 (write time), 0.16, weighted by time (each row
+# standing for the times nearer to it than to its neighbours: 0.01, 0.02,
+# 0.015, 0.01, 0.005 s)
 foamDictionary -entry endTime -set 0.16 system/controlDict > /dev/null
 foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
 foamDictionary -entry functions/drum/averageWindow -set 0.01 \
@@ -139,13 +142,18 @@ out = dob.output_dir(".", "drum")
 s = dob.summary(out)
 t = np.array([0.1, 0.12, 0.14, 0.15, 0.16])
 theta = 25 + np.degrees(2 * math.pi * 10 / 60 * t)
+w = np.array([0.01, 0.02, 0.015, 0.01, 0.005])
+mean = (w * theta).sum() / w.sum()
+std = math.sqrt((w * (theta - mean)**2).sum() / w.sum())
 bad = []
 for name, v, e, tol in (
         ("windowSamples (0.1 of the first run, 0.12 .. 0.16)",
          s["windowSamples"], len(t), 0),
         ("windowStart", s["windowStart"], 0.1, 1e-9),
-        ("theta_centre mean", s["theta_centre"]["mean"], theta.mean(), 1e-9),
-        ("theta_centre std", s["theta_centre"]["std"], theta.std(), 1e-9)):
+        ("theta_centre time-weighted mean", s["theta_centre"]["mean"], mean,
+         1e-9),
+        ("theta_centre time-weighted std", s["theta_centre"]["std"], std,
+         1e-9)):
     ok = abs(v - e) <= tol
     print("%s: restart summary %s = %.10g (expected %.10g, tolerance %.3g)"
           % ("ok" if ok else "FAILED", name, v, e, tol))

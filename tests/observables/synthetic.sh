@@ -22,6 +22,23 @@ runLogged log.drumObservables postProcess -func drumObservables
 python3 "$RGIF_TESTS/observables/checkObservables.py" . \
     || fail "drumObservables output differs from the exact values"
 
+# The local free surface and the components of the surface velocity: the
+# same drum with the surface raised by a bump of 8 mm (width 40 mm) about
+# the normal line, the velocity's zero 20 mm below the raised surface, and
+# constant lab components 0.05 m/s along the normal and 0.03 m/s along
+# the axis. h and u_mid must be those of the local surface (h measured from
+# the fitted line would be off by the bump, more than 4 mm: checked as the
+# local surface lying at least 2.4 mm above the line), u_mid the tangential
+# component, u_abs |u| and u_axial the axial one
+mkdir ../flat && mv postProcessing expected.json 0.[0-9]* 1.2 ../flat/
+python3 "$RGIF_TESTS/observables/makeFields.py" . --angle 25 \
+    --bump 0.008,0.04 --u-normal 0.05 --u-axial 0.03
+runLogged log.drumObservables.bump postProcess -func drumObservables
+python3 "$RGIF_TESTS/observables/checkObservables.py" . \
+    || fail "drumObservables output of the raised surface differs from the exact values"
+rm -rf postProcessing expected.json 0.[0-9]* 1.2
+mv ../flat/* . && rmdir ../flat
+
 # Plots of the history, surfaces and profiles (no U_lab in the synthetic
 # fields: no drumSection.png, tests/plots)
 runLogged log.plot python3 "$RGIF_PROJECT_DIR/bin/plotDrumObservables" . \

@@ -18,6 +18,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "drumObservables.H"
+#include "windowStatistics.H"
 #include "addToRunTimeSelectionTable.H"
 #include "uniformDimensionedFields.H"
 #include "interpolation.H"
@@ -186,6 +187,17 @@ public:
 };
 
 } // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const char* const
+Foam::functionObjects::drumObservables::columnNames[nColumns] =
+{
+    "theta_centre", "theta_wall", "h_centre", "h_wall",
+    "u_mid_centre", "u_mid_wall", "u_abs_centre", "u_abs_wall",
+    "u_axial_centre", "u_axial_wall"
+};
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -730,7 +742,9 @@ void Foam::functionObjects::drumObservables::calcLayers(const scalar t)
         {
             continue;
         }
-        const scalar dd = dMax/(nSamples_ - 1);
+        // From above the fitted line: the local surface may lie above it
+        const scalar dUp = 2*((outlierDistance_ > 0) ? outlierDistance_ : 0.05*D_);
+        const scalar dd = (dUp + dMax)/(nSamples_ - 1);
 
         List<scalar> found(nSamples_, Zero);
         List<vector> uS(nSamples_, Zero);
@@ -738,7 +752,7 @@ void Foam::functionObjects::drumObservables::calcLayers(const scalar t)
         List<scalar> iS(nSamples_, Zero);
         for (label k = 0; k < nSamples_; ++k)
         {
-            const point pLab = res.Ps - k*dd*res.n;
+            const point pLab = res.Ps - (k*dd - dUp)*res.n;
             const point pFrame = o + (RT & (pLab - o));
             const label celli = mesh_.findCell(pFrame);
             if (celli < 0)
@@ -770,8 +784,8 @@ void Foam::functionObjects::drumObservables::calcLayers(const scalar t)
         {
             if (found[k] > 0)
             {
-                res.depth.append(k*dd);
-                res.pts.append(res.Ps - k*dd*res.n);
+                res.depth.append(k*dd - dUp);
+                res.pts.append(res.Ps - (k*dd - dUp)*res.n);
                 res.uLab.append(uS[k]/found[k]);
                 res.alpha.append(aS[k]/found[k]);
                 if (IPtr)
@@ -795,15 +809,40 @@ void Foam::functionObjects::drumObservables::calcLayers(const scalar t)
             continue;
         }
 
-        // Surface velocity: that of the grains at the surface. P_s lies on
-        // the fitted line, where the local alpha may be that of the air,
-        // whose (spurious) currents would enter a value taken there. The
-        // velocity of the top of the bed (the first sample with alpha >=
-        // alphaBed) and of a sample below it is extrapolated linearly to
-        // the local surface (alpha = isoValue on the normal line), over a
+        // The local free surface: the crossing of isoValue from the air
+        // above to the grains below nearest to P_s (depth 0)
+        label kSurf = -1;
+        for (label k = 1; k < res.depth.size(); ++k)
+        {
+            if (res.alpha[k] >= isoValue_ && res.alpha[k-1] < isoValue_)
+            {
+                const scalar dk =
+                    res.depth[k-1]
+                  + (isoValue_ - res.alpha[k-1])
+                   /(res.alpha[k] - res.alpha[k-1])
+                   *(res.depth[k] - res.depth[k-1]);
+                if (kSurf < 0 || mag(dk) < mag(res.dSurface))
+                {
+                    kSurf = k;
+                    res.dSurface = dk;
+                }
+            }
+        }
+        if (kSurf < 0)
+        {
+            continue;
+        }
+        res.surfaceValid = true;
+        const scalar dSurf = res.dSurface;
+
+        // Surface velocity: that of the grains at the local surface, not
+        // of the air (whose spurious currents would enter a value taken on
+        // the air's side). The velocity of the top of the bed (the first
+        // sample below the surface with alpha >= alphaBed) and of a sample
+        // below it is extrapolated linearly to the surface, over a
         // baseline at least as long as the extrapolation
         label kBed = -1;
-        forAll(res.depth, k)
+        for (label k = kSurf; k < res.depth.size(); ++k)
         {
             if (res.alpha[k] >= alphaBed_)
             {
@@ -814,19 +853,6 @@ void Foam::functionObjects::drumObservables::calcLayers(const scalar t)
         vector uSurf = Zero;
         if (kBed >= 0)
         {
-            scalar dSurf = 0;
-            for (label k = 1; k <= kBed; ++k)
-            {
-                if (res.alpha[k] >= isoValue_ && res.alpha[k-1] < isoValue_)
-                {
-                    dSurf =
-                        res.depth[k-1]
-                      + (isoValue_ - res.alpha[k-1])
-                       /(res.alpha[k] - res.alpha[k-1])
-                       *(res.depth[k] - res.depth[k-1]);
-                    break;
-                }
-            }
             const scalar dBed = res.depth[kBed];
             const scalar baseline = max(dBed - dSurf, dd);
             uSurf = res.uLab[kBed];
@@ -840,36 +866,44 @@ void Foam::functionObjects::drumObservables::calcLayers(const scalar t)
                     break;
                 }
             }
+            // Down the slope: -t for a surface rising with s (b >= 0)
+            const vector tDown = -sign(res.b)*res.t;
             res.uValid = true;
-            res.uMid = mag(uSurf);
+            res.uMid = uSurf & tDown;
+            res.uAbs = mag(uSurf);
+            res.uAxial = uSurf & a;
         }
 
-        // First sign change of u.t below the local surface, relative to the
-        // sign of the grains' surface velocity (not the air's)
-        label kSurf = -1;
-        forAll(res.depth, k)
+        // Flowing layer: from the local surface down to the first depth
+        // where the velocity down the slope vanishes (linear between the
+        // samples, starting from the surface's own value); none (h = 0)
+        // when the surface does not move down the slope
+        if (res.uValid)
         {
-            if (res.alpha[k] >= isoValue_)
+            const vector tDown = -sign(res.b)*res.t;
+            if (res.uMid <= 0)
             {
-                kSurf = k;
-                break;
+                res.h = 0;
+                res.hValid = true;
             }
-        }
-        const scalar u0 = (res.uValid && kSurf >= 0) ? (uSurf & res.t) : 0;
-        if (u0 != 0)
-        {
-            const scalar s0 = sign(u0);
-            for (label k = kSurf + 1; k < res.depth.size(); ++k)
+            else
             {
-                const scalar uk = s0*(res.uLab[k] & res.t);
-                if (uk <= 0)
+                scalar dPrev = dSurf;
+                scalar uPrev = res.uMid;
+                for (label k = kSurf; k < res.depth.size(); ++k)
                 {
-                    const scalar ukm = s0*(res.uLab[k-1] & res.t);
-                    res.h =
-                        res.depth[k-1]
-                      + ukm/(ukm - uk)*(res.depth[k] - res.depth[k-1]);
-                    res.hValid = true;
-                    break;
+                    const scalar uk = res.uLab[k] & tDown;
+                    if (uk <= 0)
+                    {
+                        res.h =
+                            dPrev
+                          + uPrev/(uPrev - uk)*(res.depth[k] - dPrev)
+                          - dSurf;
+                        res.hValid = true;
+                        break;
+                    }
+                    dPrev = res.depth[k];
+                    uPrev = uk;
                 }
             }
         }
@@ -899,7 +933,7 @@ void Foam::functionObjects::drumObservables::readOldHistory()
     std::sort(starts.begin(), starts.end());
 
     DynamicList<scalar> times;
-    DynamicList<FixedList<scalar, 6>> rows;
+    DynamicList<historyRow> rows;
     for (const scalar ts : starts)
     {
         // The directory of this start time (its name as written)
@@ -928,17 +962,24 @@ void Foam::functionObjects::drumObservables::readOldHistory()
                 {
                     continue;
                 }
+                // The time and the columns; files of earlier versions have
+                // the first six columns only (the others are then nan)
                 const char* p = line.c_str();
                 char* end = nullptr;
-                FixedList<scalar, 7> v;
-                bool ok = true;
-                for (label j = 0; j < 7 && ok; ++j)
+                FixedList<scalar, nColumns + 1> v(NaN);
+                label nRead = 0;
+                for (label j = 0; j <= nColumns; ++j)
                 {
-                    v[j] = std::strtod(p, &end);
-                    ok = (end != p);
+                    const scalar vj = std::strtod(p, &end);
+                    if (end == p)
+                    {
+                        break;
+                    }
+                    v[j] = vj;
+                    nRead = j + 1;
                     p = end;
                 }
-                if (!ok || v[0] >= t0)
+                if (nRead < 7 || v[0] >= t0)
                 {
                     continue;
                 }
@@ -948,8 +989,8 @@ void Foam::functionObjects::drumObservables::readOldHistory()
                     times.remove();
                     rows.remove();
                 }
-                FixedList<scalar, 6> r;
-                for (label j = 0; j < 6; ++j)
+                historyRow r;
+                for (label j = 0; j < nColumns; ++j)
                 {
                     r[j] = v[j + 1];
                 }
@@ -978,13 +1019,17 @@ void Foam::functionObjects::drumObservables::writeFileHeader(Ostream& os)
     writeHeaderValue(os, "centre layer z [m]", layerZ_[centreLayer_]);
     writeHeaderValue(os, "wall layer z [m]", layerZ_[wallLayer_]);
     writeHeaderValue(os, "theta [deg], h [m], u [m/s]", word("nan: none"));
+    writeHeaderValue
+    (
+        os,
+        "u_mid, u_abs, u_axial",
+        word("surface_velocity:_tangential_down_the_slope,_|u|,_axial")
+    );
     writeCommented(os, "Time");
-    writeTabbed(os, "theta_centre");
-    writeTabbed(os, "theta_wall");
-    writeTabbed(os, "h_centre");
-    writeTabbed(os, "h_wall");
-    writeTabbed(os, "u_mid_centre");
-    writeTabbed(os, "u_mid_wall");
+    for (label j = 0; j < nColumns; ++j)
+    {
+        writeTabbed(os, columnNames[j]);
+    }
     os  << endl;
     writtenHeader_ = true;
 }
@@ -1060,6 +1105,12 @@ void Foam::functionObjects::drumObservables::writeProfiles()
             writeValue(os, res.hValid, res.h);
             os  << " u_mid ";
             writeValue(os, res.uValid, res.uMid);
+            os  << " u_abs ";
+            writeValue(os, res.uValid, res.uAbs);
+            os  << " u_axial ";
+            writeValue(os, res.uValid, res.uAxial);
+            os  << " d_surface ";
+            writeValue(os, res.surfaceValid, res.dSurface);
             os  << nl << "# d x y z u_x u_y u_z u_t u_n mag(u) alpha";
             if (res.I.size())
             {
@@ -1107,7 +1158,7 @@ void Foam::functionObjects::drumObservables::writeProfiles()
 }
 
 
-void Foam::functionObjects::drumObservables::writeSummary()
+void Foam::functionObjects::drumObservables::writeSummary(const bool final)
 {
     if (!Pstream::master() || times_.empty())
     {
@@ -1119,61 +1170,52 @@ void Foam::functionObjects::drumObservables::writeSummary()
     const bool rotating = !frame_->isStatic();
     scalar tStart = times_.first();
 
-    FixedList<scalar, 6> mean(Zero), stdDev(Zero);
-    FixedList<label, 6> cnt(Zero);
+    // The window: the samples of the last averageWindow revolutions (all
+    // of them in a static frame)
     label nWindow = 0;
     forAll(times_, i)
     {
         const scalar ti = times_[i];
         if
         (
-            rotating
-         && mag(revEnd - frame_->revolutions(ti)) > averageWindow_*(1 + 1e-9)
+            !rotating
+         || mag(revEnd - frame_->revolutions(ti)) <= averageWindow_*(1 + 1e-9)
         )
         {
-            continue;
-        }
-        if (nWindow == 0)
-        {
-            tStart = ti;
-        }
-        ++nWindow;
-        for (label j = 0; j < 6; ++j)
-        {
-            if (std::isfinite(history_[i][j]))
+            if (nWindow == 0)
             {
-                mean[j] += history_[i][j];
-                cnt[j]++;
+                tStart = ti;
             }
+            ++nWindow;
         }
     }
+
+    List<windowStatistics::result> stats(nColumns);
+    {
+        scalarList x(times_.size());
+        for (label j = 0; j < nColumns; ++j)
+        {
+            forAll(times_, i)
+            {
+                x[i] = history_[i][j];
+            }
+            stats[j] = windowStatistics::compute(times_, x, tStart, nBatches_);
+        }
+    }
+
+    // Steady: theta, h and u_mid at the centre and the wall (the measured
+    // ones) are
+    bool steady = true;
+    label nMeasured = 0;
     for (label j = 0; j < 6; ++j)
     {
-        mean[j] = cnt[j] ? mean[j]/cnt[j] : NaN;
-    }
-    forAll(times_, i)
-    {
-        const scalar ti = times_[i];
-        if
-        (
-            rotating
-         && mag(revEnd - frame_->revolutions(ti)) > averageWindow_*(1 + 1e-9)
-        )
+        if (stats[j].n > 0)
         {
-            continue;
-        }
-        for (label j = 0; j < 6; ++j)
-        {
-            if (std::isfinite(history_[i][j]))
-            {
-                stdDev[j] += sqr(history_[i][j] - mean[j]);
-            }
+            ++nMeasured;
+            steady = steady && stats[j].steady;
         }
     }
-    for (label j = 0; j < 6; ++j)
-    {
-        stdDev[j] = cnt[j] ? ::sqrt(stdDev[j]/cnt[j]) : NaN;
-    }
+    steady = steady && nMeasured > 0;
 
     const scalar Omega = frame_->Omega(tEnd);
     const scalar dp = (dpUser_ > 0) ? dpUser_ : dpCase_;
@@ -1184,12 +1226,6 @@ void Foam::functionObjects::drumObservables::writeSummary()
     mkDir(dir);
     OFstream os(dir/"summary");
     os.precision(max(label(10), writePrecision_));
-
-    static const char* names[6] =
-    {
-        "theta_centre", "theta_wall", "h_centre", "h_wall",
-        "u_mid_centre", "u_mid_wall"
-    };
 
     os  << "{" << nl
         << "  \"name\": \"" << name().c_str() << "\"," << nl
@@ -1209,15 +1245,39 @@ void Foam::functionObjects::drumObservables::writeSummary()
     os  << "," << nl << "  \"windowEnd\": "; writeJson(os, tEnd);
     os  << "," << nl << "  \"windowSamples\": " << nWindow;
     os  << "," << nl << "  \"revolutions\": "; writeJson(os, revEnd);
-    for (label j = 0; j < 6; ++j)
+    os  << "," << nl << "  \"nBatches\": " << nBatches_;
+    os  << "," << nl << "  \"steady\": " << (steady ? "true" : "false");
+    for (label j = 0; j < nColumns; ++j)
     {
-        os  << "," << nl << "  \"" << names[j] << "\": {\"mean\": ";
-        writeJson(os, mean[j]);
+        const windowStatistics::result& r = stats[j];
+        os  << "," << nl << "  \"" << columnNames[j] << "\": {\"mean\": ";
+        writeJson(os, r.mean);
         os  << ", \"std\": ";
-        writeJson(os, stdDev[j]);
-        os  << ", \"n\": " << cnt[j] << "}";
+        writeJson(os, r.stdDev);
+        os  << ", \"n\": " << r.n << ", \"stdErr\": ";
+        writeJson(os, r.stdErr);
+        os  << ", \"drift\": ";
+        writeJson(os, r.drift);
+        os  << ", \"driftStdErr\": ";
+        writeJson(os, r.driftStdErr);
+        os  << ", \"steady\": " << (r.steady ? "true" : "false") << "}";
     }
     os  << nl << "}" << nl;
+
+    if (log && final)
+    {
+        Info<< type() << ' ' << name() << ": window t = " << tStart << " .. "
+            << tEnd << " (" << nWindow << " samples, " << nBatches_
+            << " batches): " << (steady ? "steady" : "NOT steady") << nl;
+        for (label j = 0; j < 6; ++j)
+        {
+            const windowStatistics::result& r = stats[j];
+            Info<< "    " << columnNames[j] << " = " << r.mean << " +- "
+                << r.stdErr << " (std " << r.stdDev << ", drift " << r.drift
+                << " +- " << r.driftStdErr << ")" << nl;
+        }
+        Info<< endl;
+    }
 }
 
 
@@ -1319,6 +1379,19 @@ bool Foam::functionObjects::drumObservables::read(const dictionary& dict)
         dict, "averageWindow", 0.5, 0, true, 1000, false,
         "averaging window at the end of the run, in revolutions"
     );
+    const scalar nb = readRanged
+    (
+        dict, "nBatches", 8, windowStatistics::minBatches, false, 1000, false,
+        "batches of the standard error of the window means"
+    );
+    nBatches_ = label(nb);
+    if (scalar(nBatches_) != nb)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'nBatches' in dictionary " << dict.name()
+            << " must be an integer, allowed 4 <= nBatches <= 1000"
+            << Foam::nl << exit(FatalIOError);
+    }
     const scalar nl = readRanged
     (
         dict, "nLayers", 0, 0, false, 10000, false,
@@ -1416,13 +1489,17 @@ bool Foam::functionObjects::drumObservables::execute()
 
     const layerResult& rc = results_[centreLayer_];
     const layerResult& rw = results_[wallLayer_];
-    FixedList<scalar, 6> v;
+    historyRow v;
     v[0] = rc.valid ? rc.theta : NaN;
     v[1] = rw.valid ? rw.theta : NaN;
     v[2] = rc.hValid ? rc.h : NaN;
     v[3] = rw.hValid ? rw.h : NaN;
     v[4] = rc.uValid ? rc.uMid : NaN;
     v[5] = rw.uValid ? rw.uMid : NaN;
+    v[6] = rc.uValid ? rc.uAbs : NaN;
+    v[7] = rw.uValid ? rw.uAbs : NaN;
+    v[8] = rc.uValid ? rc.uAxial : NaN;
+    v[9] = rw.uValid ? rw.uAxial : NaN;
 
     // Replace a sample of the same time (postProcess, repeated calls)
     if (times_.size() && times_.last() == t)
@@ -1441,7 +1518,7 @@ bool Foam::functionObjects::drumObservables::execute()
             OFstream& os = file();
             os  << setw(charWidth())
                 << (useUserTime_ ? time_.timeOutputValue() : t);
-            for (label j = 0; j < 6; ++j)
+            for (label j = 0; j < nColumns; ++j)
             {
                 os  << tab;
                 writeValue(os, true, v[j]);
@@ -1471,14 +1548,14 @@ bool Foam::functionObjects::drumObservables::write()
         executed_ = true;
     }
     writeProfiles();
-    writeSummary();
+    writeSummary(false);
     return true;
 }
 
 
 bool Foam::functionObjects::drumObservables::end()
 {
-    writeSummary();
+    writeSummary(true);
     return true;
 }
 

@@ -77,9 +77,10 @@ Description
 
         P_s = o + c/sqrt(1 + b^2) n      (in the layer's plane z)
 
-    Along the normal line, into the bed, at depths d_k = k dMax/(nSamples-1),
-    dMax = c/sqrt(1 + b^2) + D/2 (down to the far wall), the frame point of
-    each lab point is located in the mesh, U interpolated there with the
+    Along the normal line, at depths d_k = -dUp + k (dUp + dMax)/(nSamples-1)
+    below P_s, from dUp = 2 outlierDistance above the fitted line (the local
+    surface may lie above it) down to dMax = c/sqrt(1 + b^2) + D/2 (the far
+    wall), the frame point of each lab point is located in the mesh, U interpolated there with the
     selected interpolation scheme and turned into u_lab. The default scheme
     cellGradient takes the value of the cell c holding the point plus the
     least-squares gradient (grad U)_c & (x - C_c): exact for fields linear
@@ -88,27 +89,37 @@ Description
     cellPoint mixes into the layer next to the wall through its point values
     (a no-slip wall then drags the wall-layer profile towards the rigid
     rotation). Any interpolation scheme of OpenFOAM may be chosen instead.
-    Flowing-layer thickness (Felix et al. 2007):
+    The local free surface on the normal line, d_s: the crossing of
+    alpha = isoValue from the air above to the grains below that lies
+    nearest to P_s (linear between the two samples). Its height above the
+    fitted line, -d_s, is written to the profiles. Then:
 
-        h = depth of the first sign change of u_lab.t below P_s (relative to
-            its sign at the surface), linearly interpolated between the two
-            samples that bracket it
+        h     = depth below the local surface where the velocity down the
+                slope, u_lab.t_down, first vanishes, linearly interpolated
+                between the two samples (or the surface and the sample) that
+                bracket it: the flowing-layer thickness (Felix et al. 2007);
+                h = 0 when the surface does not move down the slope (a bed
+                in rigid rotation whose surface passes through the axis)
+        u_s   = u_lab of the grains at the local surface: the velocity of
+                the top of the bed (the first sample below d_s with alpha >=
+                alphaBed, default 0.9) and of a sample below it, extrapolated
+                linearly to d_s (exact for a velocity linear in depth)
+        u_mid = u_s . t_down, the tangential surface velocity, positive
+                down the slope (t_down = -sign(b) t)
+        u_ax  = u_s . a, the axial surface velocity
+        |u|   = |u_s|, with the normal component (the former u_mid)
 
-    and u_mid = |u_lab| of the grains at the surface: the velocity of the
-    top of the bed (the first sample at or below P_s with alpha >= alphaBed,
-    default 0.9) and of a sample below it, extrapolated linearly to the
-    depth where alpha = isoValue on the normal line (exact for a velocity
-    linear in depth); the sign of u_lab.t for h is taken at the top of the
-    bed too. P_s lies on the fitted line, where the local alpha may be that
-    of the air, whose (spurious) currents would otherwise enter u_mid (in a
-    2D drum they changed its window mean by 25 % between the drum and the
-    laboratory frame). Quantities that cannot be measured (no
-    surface, no sign change) are written as nan and left out of averages.
+    Taking the grains' velocity below d_s keeps the air's (spurious)
+    currents out of u_mid (in a 2D drum they changed its window mean by
+    25 % between the drum and the laboratory frame). Quantities that
+    cannot be measured (no surface, no sign change) are written as nan and
+    left out of the statistics.
 
     Output (postProcessing/<name>/):
     - <startTime>/drumObservables.dat: every execution (use executeControl
       and executeInterval to choose how often, e.g. every N time steps):
       time theta_centre theta_wall h_centre h_wall u_mid_centre u_mid_wall
+      u_abs_centre u_abs_wall u_axial_centre u_axial_wall
       (theta in degrees, h in m, u in m/s)
     - <time>/ at write times (writeControl, writeInterval):
       - surface.xy: all free-surface points: layer, x y z (lab), u_lab, with
@@ -116,14 +127,22 @@ Description
       - surface_centre.xy, surface_wall.xy: the profiles s y of the two
         layers (lab, relative to the axis), sorted by s
       - profile_centre.xy, profile_wall.xy: along the normal line, d (depth
-        below the surface), x y z (lab), u_lab (3), u_t, u_n, |u_lab|,
+        below the fitted line's P_s; the header gives the local surface
+        d_s), x y z (lab), u_lab (3), u_t, u_n, |u_lab|,
         alpha, and I when the field inertialNumber exists (nan where
         alpha < alphaBed: I is undefined in the air and the surface layer)
       - zProfile.dat: per layer z, theta, h, u_mid, mean surface u_z
-    - summary (JSON), at every write and at the end: the mean and standard
-      deviation of the history columns over the last averageWindow
-      revolutions, and the parameters D, W, AR, d_p, D/d_p, Omega, rpm,
-      Fr = Omega^2 (D/2)/|g|, beta (null when unknown).
+    - summary (JSON), at every write and at the end: per history column,
+      over the last averageWindow revolutions (class windowStatistics):
+      the time-weighted mean and standard deviation ("mean", "std"), the
+      standard error of the mean from nBatches batch means ("stdErr"), the
+      drift over the window (the change of the batch means' fitted line
+      over half the window) with its standard error ("drift",
+      "driftStdErr") and "steady" (|drift| <= 2 driftStdErr); "steady" at
+      the top level: theta, h and u_mid at the centre and the wall are all
+      steady. Also the parameters D, W, AR, d_p, D/d_p, Omega, rpm,
+      Fr = Omega^2 (D/2)/|g|, beta (null when unknown). The log gives the
+      window means +- their standard errors at the end.
 
     D: from the entry, or twice the largest distance of a mesh point from
     the axis. W: from the entry, or from the extent of the mesh along the
@@ -161,6 +180,7 @@ Usage
         nSamples        200;
         interpolationScheme cellGradient;
         averageWindow   0.5;
+        nBatches        8;
         nLayers         0;
         readHistory     yes;
         // outlierDistance 0.025;
@@ -180,6 +200,7 @@ Usage
         nSamples     | samples along the normal line, 10 <= . <= 100000 | no | 200
         interpolationScheme | cellGradient, or cell, cellPoint, ... | no | cellGradient
         averageWindow | window of the averages [rev], 0 < . <= 1000 | no | 0.5
+        nBatches     | batches of the standard error, 4 <= . <= 1000 | no | 8
         nLayers      | 0: cell layers; > 0: that many z bins (<= 10000) | no | 0
         readHistory  | a restarted run averages the earlier runs' rows too | no | yes
         outlierDistance | rejection distance of the line fit [m], > 0 | no | 0.05 D
@@ -214,6 +235,7 @@ SourceFiles
 #include "volFields.H"
 #include "rotatingFrame.H"
 #include "DynamicList.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -233,6 +255,15 @@ class drumObservables
 {
 public:
 
+    //- Columns of the history (after the time)
+    static const label nColumns = 10;
+
+    //- One history row
+    typedef FixedList<scalar, nColumns> historyRow;
+
+    //- Names of the history columns
+    static const char* const columnNames[nColumns];
+
     //- What is measured in one cell layer
     struct layerResult
     {
@@ -246,9 +277,16 @@ public:
         //- Flowing-layer thickness [m] (valid if hValid)
         bool hValid = false;
         scalar h = 0;
-        //- |u_lab| at the surface midpoint (valid if uValid)
+        //- Surface velocity at the local surface (valid if uValid):
+        //  tangential (down the slope), |u_lab|, axial
         bool uValid = false;
         scalar uMid = 0;
+        scalar uAbs = 0;
+        scalar uAxial = 0;
+        //- Depth of the local free surface below P_s (valid if
+        //  surfaceValid; negative: above the fitted line)
+        bool surfaceValid = false;
+        scalar dSurface = 0;
         //- Mean axial velocity of the surface points of the layer
         scalar uzMean = 0;
         //- Lab surface midpoint, normal and tangent
@@ -283,6 +321,7 @@ private:
         label nSamples_;
         word interpolationScheme_;
         scalar averageWindow_;
+        label nBatches_;
         label nLayersBins_;
         bool readHistory_;
         scalar outlierDistance_;
@@ -319,7 +358,7 @@ private:
 
         //- History of the time series (for the averages)
         DynamicList<scalar> times_;
-        DynamicList<FixedList<scalar, 6>> history_;
+        DynamicList<historyRow> history_;
 
         //- Results of the last execution
         List<layerResult> results_;
@@ -384,8 +423,9 @@ private:
         //- Write the profile files for the current time
         void writeProfiles();
 
-        //- Write the summary file
-        void writeSummary();
+        //- Write the summary file (and, if final, the window means to
+        //  the log)
+        void writeSummary(const bool final);
 
         //- No copy construct
         drumObservables(const drumObservables&) = delete;
