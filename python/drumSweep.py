@@ -17,6 +17,7 @@ Layout of a sweep directory:
                                   the fits
 """
 import csv
+import glob
 import json
 import math
 import os
@@ -40,13 +41,16 @@ OBSERVABLES = ["%s_%s" % (q, w) for q in QUANTITIES for w in PLACES]
 # whose log exists)
 MAKE_LOG = "log.sweep.makeDrumCase"
 
+# Statistics of each observable taken from the summary (steady: 1 or 0)
+STATISTICS = ("mean", "std", "n", "stdErr", "drift", "driftStdErr", "steady")
+
 # CSV columns: identification and status, requested parameters, the
 # parameters the case reports (summary), window, observables, cost
 COLUMNS = (["name", "status", "message", "rpm", "Omega", "Fr", "AR", "beta",
             "D", "W", "D_dp", "revolutions", "windowStart", "windowEnd",
-            "windowSamples"]
+            "windowSamples", "steady", "extensions"]
            + ["%s_%s" % (o, s) for o in OBSERVABLES
-              for s in ("mean", "std", "n")]
+              for s in STATISTICS]
            + ["cells", "clockTime"])
 
 # makeDrumCase options the sweep sets itself (refused after --)
@@ -143,8 +147,24 @@ def check_passthrough(extra, sweep_AR, sweep_beta):
                              "drumSweep --beta" % opt)
 
 
-def make_command(case, kind, rate, AR, beta, extra, nprocs):
+def omega_of(kind, rate, extra):
+    """Omega [rad/s] of a sweep rate (rpm, or Fr with the drum diameter
+    of the makeDrumCase options, default 0.5 m)."""
+    if kind == "rpm":
+        return rate * 2 * math.pi / 60
+    D = 0.5
+    for i, o in enumerate(extra[:-1]):
+        if o == "--D":
+            D = float(extra[i + 1])
+    return math.sqrt(rate * G / (0.5 * D))
+
+
+def make_command(case, kind, rate, AR, beta, extra, nprocs,
+                 revolutions=None):
     cmd = ["makeDrumCase", "--no-mesh", "--force", "--%s" % kind, fmt(rate)]
+    if revolutions is not None:
+        period = 2 * math.pi / omega_of(kind, rate, extra)
+        cmd += ["--end-time", "%.12g" % (revolutions * period)]
     if AR is not None:
         cmd += ["--AR", fmt(AR)]
     if beta is not None:
@@ -207,11 +227,19 @@ def case_status(case):
 
 
 def _clock_time(case):
+    """The solver's clock time, summed over the runs of --until-steady
+    (log.<application>.<k> are the earlier ones)."""
     log = solver_log(case)
     if log is None:
         return float("nan")
-    t = re.findall(r"ClockTime = (\S+) s", open(log, errors="replace").read())
-    return float(t[-1]) if t else float("nan")
+    total = 0.0
+    for path in [log] + glob.glob(log + ".[0-9]*"):
+        t = re.findall(r"ClockTime = (\S+) s",
+                       open(path, errors="replace").read())
+        if not t:
+            return float("nan")
+        total += float(t[-1])
+    return total
 
 
 def _cells(case):
@@ -239,12 +267,14 @@ def case_row(case, requested):
         if s is not None:
             for k in ("rpm", "Omega", "Fr", "AR", "beta", "D", "W", "D_dp",
                       "revolutions", "windowStart", "windowEnd",
-                      "windowSamples"):
+                      "windowSamples", "steady"):
                 if s.get(k) is not None:
-                    row[k] = s[k]
+                    row[k] = float(s[k])
+            row["extensions"] = len(glob.glob(os.path.join(
+                case, "log.sweep.extension*")))
             for o in OBSERVABLES:
                 v = s.get(o) or {}
-                for st in ("mean", "std", "n"):
+                for st in STATISTICS:
                     x = v.get(st)
                     row["%s_%s" % (o, st)] = float("nan") if x is None \
                         else float(x)
@@ -292,6 +322,83 @@ def run_case(case, cmd, log=print):
                        env=dict(os.environ, PWD=os.path.abspath(case)))
     log("  Allrun took %.0f s" % (time.time() - t0))
     return 0
+
+
+def _dict_value(path, entry):
+    r = subprocess.run(["foamDictionary", "-entry", entry, "-value", path],
+                       stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                       universal_newlines=True)
+    return r.stdout.strip() if r.returncode == 0 else None
+
+
+def _set_entry(path, entry, value):
+    subprocess.run(["foamDictionary", "-entry", entry, "-set", value, path],
+                   check=True, stdout=subprocess.DEVNULL)
+
+
+def extend_until_steady(case, max_revolutions, nprocs=1, log=print):
+    """Run a finished case on, one revolution at a time (restarts from
+    its latest time; drumObservables joins the histories), until its
+    summary says the window is steady or it has run max_revolutions
+    revolutions.  Each extension's output goes to
+    log.sweep.extension<k>; the plots are redrawn.  Returns the number of
+    extensions."""
+    ctrl = os.path.join(case, "system", "controlDict")
+    k = 0
+    last_rev = 0.0
+    while True:
+        try:
+            with open(summary_path(case)) as f:
+                s = json.load(f)
+            steady = bool(s.get("steady"))
+            rev = float(s["revolutions"])
+            omega = abs(float(s["Omega"]))
+        except (OSError, ValueError, KeyError, TypeError):
+            return k            # no summary (a failed run): nothing to do
+        status, _ = case_status(case)
+        if steady or status != "ok" or omega == 0 \
+                or rev >= max_revolutions * (1 - 1e-6):
+            if not steady and status == "ok" and omega > 0:
+                log("  not steady after %.3g revolutions (the most "
+                    "--until-steady allows)" % rev)
+            return k
+        period = 2 * math.pi / omega
+        end = float(_dict_value(ctrl, "endTime"))
+        new_end = min(end + period, max_revolutions * period)
+        # End on a write time: drumObservables writes its final summary at
+        # write (or execute) times only, and the next extension restarts
+        # from the latest written time
+        if _dict_value(ctrl, "writeControl") in ("adjustableRunTime",
+                                                 "runTime"):
+            step = float(_dict_value(ctrl, "writeInterval"))
+            up = math.ceil(new_end / step - 1e-9) * step
+            new_end = up if up <= max_revolutions * period * (1 + 1e-9) \
+                else math.floor(new_end / step + 1e-9) * step
+        if new_end <= end * (1 + 1e-9):
+            log("  not steady after %.3g revolutions, and the case cannot "
+                "be run on by a write interval within %.3g revolutions"
+                % (rev, max_revolutions))
+            return k
+        _set_entry(ctrl, "endTime", "%.12g" % new_end)
+        _set_entry(ctrl, "startFrom", "latestTime")
+        app = _dict_value(ctrl, "application")
+        k += 1
+        log("  not steady after %.3g revolutions: run on to %.3g "
+            "(%.4g s)" % (rev, new_end / period, new_end))
+        if k > 1 and rev <= last_rev * (1 + 1e-9):
+            log("  the last extension did not advance the summary (%.3g "
+                "revolutions): stopped" % rev)
+            return k - 1
+        last_rev = rev
+        applog = os.path.join(case, "log." + app)
+        if os.path.exists(applog):
+            os.rename(applog, applog + ".%d" % (k - 1))
+        cmd = ["foamRun"] + (["-parallel", "-np", str(nprocs)]
+                             if nprocs > 1 else [])
+        with open(os.path.join(case, "log.sweep.extension%d" % k), "w") as f:
+            subprocess.run(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT)
+            subprocess.run(["plotDrumObservables", "."], cwd=case, stdout=f,
+                           stderr=subprocess.STDOUT)
 
 
 def recorded_command(case):

@@ -10,7 +10,14 @@
 #   and finite means and stds; sweep.png is written, and sweepFits.json fits
 #   exactly the runs whose observable was found in half the window;
 # - a second call resumes: every case is skipped and the table is the same;
-#   a call with other makeDrumCase options on the same sweep is refused.
+#   a call with other makeDrumCase options on the same sweep is refused;
+# - --until-steady: a 15 rpm drum from rest, first run 0.5 s with a window
+#   of 0.05 rev, must be run on (the window of the first avalanche is not
+#   steady) until its window is steady or it has run the 0.375 revolutions
+#   allowed (1.5 s, a write time): its history is continuous from 0 to its
+#   last time,
+#   the summary's revolutions and steady say which, and the CSV counts the
+#   extensions.
 #------------------------------------------------------------------------------
 . "$RGIF_TESTS/testFunctions"
 
@@ -88,6 +95,7 @@ expectRefused "--beta" bad --rpm 5 --beta 1.5
 expectRefused "--Fr" bad --Fr 0
 expectRefused "--parallel" bad --rpm 5 --parallel 0
 expectRefused "--min-valid" bad --rpm 5 --min-valid 1.5
+expectRefused "--until-steady" bad --rpm 5 --until-steady 0
 expectRefused "--omega" bad --rpm 5 -- --omega 1
 expectRefused "--n-across" bad --rpm 5 -- --2d --n-across 4
 [ ! -d bad/rpm5 ] || fail "a refused sweep left bad/rpm5"
@@ -159,5 +167,43 @@ echo "ok: the resumed sweep.csv is identical"
 
 # The same sweep with other case options is refused
 expectRefused "other options" sweep --rpm 5 10 15 -- --2d --n-across 22
+
+# Run on until steady
+runLogged log.drumSweep.steady drumSweep steady --rpm 15 --until-steady 0.375 \
+    -- --2d --n-across 20 --end-time 0.5 --write-interval 0.25 \
+    --average-window 0.05
+grep "not steady\|run on" log.drumSweep.steady || true
+python3 - <<'PYEOF' || fail "--until-steady did not run the case on as it should"
+import json, sys
+import numpy as np
+import drumObservables as dob
+import drumSweep as ds
+
+out = dob.output_dir("steady/rpm15")
+s = dob.summary(out)
+h = dob.history(out)
+row = ds.read_csv("steady/sweep.csv")[0]
+bad = []
+def check(name, ok, what):
+    print("%s: %s (%s)" % ("ok" if ok else "FAILED", name, what))
+    if not ok:
+        bad.append(name)
+rev = s["revolutions"]
+check("first run not steady, so extended", row["extensions"] >= 1,
+      "%d extensions" % row["extensions"])
+check("steady, or run to the 0.375 revolutions allowed",
+      s["steady"] or abs(rev - 0.375) < 0.01,
+      "steady %s after %.6g revolutions" % (s["steady"], rev))
+check("CSV steady and revolutions as the summary",
+      row["steady"] == float(s["steady"]) and abs(row["revolutions"] - rev)
+      < 1e-9, "%s %s" % (row["steady"], row["revolutions"]))
+t = h["time"]
+gaps = np.diff(t)
+check("history continuous from the start to the last time",
+      t[0] < 0.01 and abs(t[-1] - rev * 4) < 1e-6 and gaps.max() < 0.02
+      and (gaps > 0).all(),
+      "t = %.4g .. %.6g, largest gap %.3g s" % (t[0], t[-1], gaps.max()))
+sys.exit(1 if bad else 0)
+PYEOF
 
 #------------------------------------------------------------------------------
