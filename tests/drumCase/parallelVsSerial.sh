@@ -26,9 +26,11 @@ NACROSS=24
 ENDTIME=1.2
 WINDOW=0.05
 
+# MAKE_OPTIONS: further makeDrumCase options (the coulombFriction variant,
+# tests/boundaryConditions/coulombParallel.sh)
 runLogged log.makeDrumCase makeDrumCase --rpm $RPM --n-across $NACROSS \
     --end-time $ENDTIME --write-interval $ENDTIME --average-window $WINDOW \
-    --observe-interval 2 --n-procs 2 serial
+    --observe-interval 2 --n-procs 2 ${MAKE_OPTIONS:-} serial
 grep "mesh:" log.makeDrumCase
 # Every p_rgh solve to the absolute tolerance (the template's relTol 0.01
 # leaves the non-final correctors' error to the processor-local DIC

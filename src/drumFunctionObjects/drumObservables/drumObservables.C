@@ -460,7 +460,13 @@ Foam::scalar Foam::functionObjects::drumObservables::readBeta
     forAll(U.boundaryField(), patchi)
     {
         const fvPatchVectorField& pf = U.boundaryField()[patchi];
-        if (isA<partialSlipFvPatchVectorField>(pf))
+        // Not coulombFriction (a partialSlip whose valueFraction is its
+        // stick-slip state, not a slip coefficient)
+        if
+        (
+            isA<partialSlipFvPatchVectorField>(pf)
+         && pf.type() != "coulombFriction"
+        )
         {
             const partialSlipFvPatchVectorField& ps =
                 refCast<const partialSlipFvPatchVectorField>(pf);

@@ -149,7 +149,7 @@ Description
     axis (doubled when the mesh starts at z = 0: a half drum). d_p: from the
     entry, or the entry d of a coefficient dictionary of the first phase of
     constant/transportProperties. beta: from the entry, or the average
-    valueFraction of the partialSlip patches of U.
+    valueFraction of the partialSlip patches of U (not coulombFriction).
 
 Usage
     In system/controlDict functions, or in the functions of a dictionary
