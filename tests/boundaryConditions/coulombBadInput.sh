@@ -33,33 +33,13 @@ echo "ok: control case with wallFrictionAngle 17 is read"
 for entry in "${cases[@]}"
 do
     IFS='|' read -r name bottom keyword <<< "$entry"
-    rm -rf "$name"
-    cp -r base "$name"
-    rm -rf "$name"/0.* "$name/log.icoFoam"
-    makeCouetteCase tmp 4 1 "$bottom"
-    cp tmp/0/U "$name/0/U"
-    rm -rf tmp
-
-    if icoFoam -case "$name" > "$name/log.icoFoam" 2>&1
-    then
-        fail "$name: icoFoam ran with the bad entry '$bottom'"
-    fi
-    log="$name/log.icoFoam"
-    grep -q "FOAM FATAL IO ERROR" "$log" \
-        || { tail -20 "$log"; fail "$name: no FOAM FATAL IO ERROR"; }
-    grep -Eq "keywords? $keyword\b" "$log" \
-        || { tail -20 "$log"; fail "$name: the message does not name keyword $keyword"; }
-    grep -q "file: .*/$name/0/U" "$log" \
-        || { tail -20 "$log"; fail "$name: the message does not name the file $name/0/U"; }
     if [ "$name" != both ] && [ "$name" != missing ]
     then
-        grep -q "allowed range of $keyword:" "$log" \
-            || { tail -20 "$log"; fail "$name: the message gives no allowed range"; }
+        hint="allowed range of $keyword:"
     else
-        grep -q "give exactly one" "$log" \
-            || { tail -20 "$log"; fail "$name: the message does not say which to give"; }
+        hint="give exactly one"
     fi
-    echo "ok: $name ($bottom) -> FATAL IO ERROR naming $keyword and $name/0/U"
+    expectBadBottom base "$name" "$bottom" "$keyword" "$hint"
 done
 
 # A solver without p and nu fields: an error at the first time step
