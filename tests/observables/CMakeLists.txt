@@ -5,4 +5,5 @@ rgif_test(observables.sharpSurface sharpSurface.sh TIMEOUT 300 LABELS observable
 rgif_test(observables.badInput badInput.sh TIMEOUT 300 LABELS observables quick)
 rgif_test(observables.solverRun solverRun.sh TIMEOUT 300 LABELS observables quick)
 rgif_test(observables.parallel parallel.sh TIMEOUT 300 LABELS observables parallel quick PROCESSORS 2)
+rgif_test(observables.validationReport validationReport.sh TIMEOUT 120 LABELS observables quick)
 rgif_test(observables.sweepQuick sweepQuick.sh TIMEOUT 300 LABELS observables quick)
