@@ -30,13 +30,16 @@ d 0.5 mm, phi 0.6), its base wall a coulombFriction wall with
   discrete layer leaves it by 6-8e-3 within 1-2 s (doc/wallSlip.md).
 
 - slide20: the slide on 20 cells across the layer; its wall velocity at
-  1 s within 1 % of the 40-cell one.
+  1 s within 1 % of the 40-cell one;
+- restart: the slide restarted from its written 0.5 s: U at 1 s within
+  1e-6 of the continuous run's.
 
 Prints one line per check; exits 1 if any fails.
 """
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -57,6 +60,9 @@ CASES = {
     # must be the 40-cell one within 1 % (the slip does not depend on the
     # wall cell's size, unlike partialSlip's)
     "slide20": (0.2, 1, ("0.5", "1")),
+    # the slide restarted from its written 0.5 s: U at 1 s as the
+    # continuous run's, within 1e-6 of the velocity (the written precision)
+    "restart": (0.2, 1, ("0.5", "1")),
 }
 failures = []
 
@@ -118,6 +124,26 @@ def wall_speed(case, time):
 def run(work, name):
     mu_w, end, window = CASES[name]
     case = os.path.join(work, name)
+    if name == "restart":
+        other = os.path.join(work, "slide")
+        if not os.path.isdir(other):
+            run(work, "slide")
+        # the same run stopped at 0.5 s and restarted from its written time
+        shutil.rmtree(case, ignore_errors=True)
+        shutil.copytree(other, case)
+        for t in foamCase.time_dirs(case):
+            if float(t) > 0.5:
+                shutil.rmtree(os.path.join(case, t))
+        set_entry(case, "system/controlDict", "startFrom", "latestTime")
+        app = foamCase.entry(case, "system/controlDict", "application")
+        os.rename(os.path.join(case, "log." + app),
+                  os.path.join(case, "log.first"))
+        bagnold.run_app(case, app)
+        ua = read_internal_field(os.path.join(case, "1", "U"))
+        ub = read_internal_field(os.path.join(other, "1", "U"), len(ua))
+        check("restart: max |U - U continuous| / max |U| at 1 s",
+              np.abs(ua - ub).max() / np.abs(ub).max(), 1e-6)
+        return
     bagnold.write_case(TUTORIAL, case, 20 if name == "slide20" else 40,
                        controls=[("endTime", end)])
     bc = ("{ type coulombFriction; mu_w %g; value uniform (0 0 0); }" % mu_w)

@@ -117,11 +117,35 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
 
     readFriction(dict);
 
-    // The wall is at rest: refValue is zero. Until the fields exist (the
-    // first evaluation happens when U is read) the wall sticks
+    // The wall is at rest: refValue is zero. The state (stick or slide) is
+    // decided again from the cells at the first evaluation in a time step;
+    // until then the written wall value stands (a restart continues the
+    // run), or, without one, the wall sticks
     refValue() = Zero;
     valueFraction() = 1;
-    partialSlipFvPatchVectorField::evaluate();
+    if (dict.found("value"))
+    {
+        // The state of the written time, from the wall value: zero is a
+        // sticking face, anything else slides (or slips freely) with the
+        // deficit from the cell's tangential velocity
+        const vectorField Uw("value", dict, p.size());
+        const vectorField nf(patch().nf());
+        const vectorField Uc(patchInternalField());
+        forAll(Uw, facei)
+        {
+            if (mag(Uw[facei]) > 0)
+            {
+                valueFraction()[facei] = 0;
+                slipDeficit_[facei] =
+                    Uw[facei] - (Uc[facei] - nf[facei]*(nf[facei] & Uc[facei]));
+            }
+        }
+        vectorField::operator=(Uw);
+    }
+    else
+    {
+        partialSlipFvPatchVectorField::evaluate();
+    }
 }
 
 

@@ -76,6 +76,9 @@ Usage
         value      | wall value (re-evaluated from the cells)   | no       |
     \endtable
 
+    The written wall value carries the state: zero is a sticking face,
+    anything else a sliding one with the deficit from the cell (so a
+    restart continues the run: tests/boundaryConditions/coulombIncline).
     Exactly one of mu_w and wallFrictionAngle must be given. Negative,
     missing, unreadable or doubly given entries stop with a FatalIOError
     naming the keyword, the dictionary file and the allowed range.
