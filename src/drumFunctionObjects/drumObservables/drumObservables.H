@@ -142,7 +142,9 @@ Description
       the top level: theta, h and u_mid at the centre and the wall are all
       steady. Also the parameters D, W, AR, d_p, D/d_p, Omega, rpm,
       Fr = Omega^2 (D/2)/|g|, beta (null when unknown). The log gives the
-      window means +- their standard errors at the end.
+      window means +- their standard errors at the end. (OpenFOAM's
+      timeControl calls end() only at an execute or write time: end a run
+      on a write time, or the summary is that of the last write.)
 
     D: from the entry, or twice the largest distance of a mesh point from
     the axis. W: from the entry, or from the extent of the mesh along the
