@@ -230,6 +230,28 @@ Foam::scalar Foam::functionObjects::drumObservables::readRanged
 }
 
 
+Foam::label Foam::functionObjects::drumObservables::readLabelRanged
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label low,
+    const label high,
+    const char* meaning
+)
+{
+    const scalar v = readRanged(dict, key, deflt, low, false, high, false, meaning);
+    if (v != std::round(v))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " must be an integer, allowed " << low << " <= " << key
+            << " <= " << high << Foam::nl << exit(FatalIOError);
+    }
+    return label(v);
+}
+
+
 Foam::scalar Foam::functionObjects::drumObservables::readOptionalPositive
 (
     const dictionary& dict,
@@ -1365,52 +1387,26 @@ bool Foam::functionObjects::drumObservables::read(const dictionary& dict)
         dict, "fitFraction", 0.6, 0, true, 1, false,
         "central fraction of the surface chord used in the line fit"
     );
-    nSamples_ = label
+    nSamples_ = readLabelRanged
     (
-        readRanged
-        (
-            dict, "nSamples", 200, 10, false, 100000, false,
-            "number of samples along the normal line"
-        )
+        dict, "nSamples", 200, 10, 100000,
+        "number of samples along the normal line"
     );
-    if (dict.lookupOrDefault<scalar>("nSamples", 200) != nSamples_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'nSamples' in dictionary " << dict.name()
-            << " must be an integer, allowed 10 <= nSamples <= 100000"
-            << nl << exit(FatalIOError);
-    }
     averageWindow_ = readRanged
     (
         dict, "averageWindow", 0.5, 0, true, 1000, false,
         "averaging window at the end of the run, in revolutions"
     );
-    const scalar nb = readRanged
+    nBatches_ = readLabelRanged
     (
-        dict, "nBatches", 8, windowStatistics::minBatches, false, 1000, false,
+        dict, "nBatches", 8, windowStatistics::minBatches, 1000,
         "batches of the standard error of the window means"
     );
-    nBatches_ = label(nb);
-    if (scalar(nBatches_) != nb)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'nBatches' in dictionary " << dict.name()
-            << " must be an integer, allowed 4 <= nBatches <= 1000"
-            << Foam::nl << exit(FatalIOError);
-    }
-    const scalar nl = readRanged
+    nLayersBins_ = readLabelRanged
     (
-        dict, "nLayers", 0, 0, false, 10000, false,
+        dict, "nLayers", 0, 0, 10000,
         "0: layers of cells along the axis, > 0: number of z bins"
     );
-    nLayersBins_ = label(nl);
-    if (scalar(nLayersBins_) != nl)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'nLayers' in dictionary " << dict.name()
-            << " must be an integer, allowed 0 <= nLayers <= 10000"
-            << Foam::nl << exit(FatalIOError);
-    }
 
     readHistory_ = true;
     if (dict.found("readHistory", keyType::LITERAL))

@@ -388,6 +388,17 @@ private:
             const char* meaning
         );
 
+        //- Read an integer entry in [low, high]
+        static label readLabelRanged
+        (
+            const dictionary& dict,
+            const word& key,
+            const label deflt,
+            const label low,
+            const label high,
+            const char* meaning
+        );
+
         //- Read an optional positive parameter (-1 if absent)
         static scalar readOptionalPositive
         (
