@@ -10,8 +10,9 @@ d 0.5 mm, phi 0.6), its base wall a coulombFriction wall with
 - stick, mu_w 0.6 > tan(theta) > mu_s: the base sticks; from rest, after
   6 s the Bagnold profile of the slope (bagnold.py), L2 <= 1.5e-3
   (measured 1.077e-3, the same as the tutorial's noSlip base to four
-  digits); the base's written wall velocity below 1e-3 of the surface
-  velocity (the tutorial's settings: a sticking face has equal internal
+  digits); the base's written wall velocity zero (below 1e-12 of the
+  surface velocity; a base sticking only below half mu_w p let it slide
+  at 1.5e-4 and the L2 rise to 0.14) (the tutorial's settings: a sticking face has equal internal
   coefficients, so relaxationFactors add nothing there);
 - slide, mu_w 0.2 < mu_s < tan(theta): the layer slides rigidly with
   a = g (sin - mu_w cos) (over 0.5-1 s, from the column's momentum over
@@ -159,8 +160,9 @@ def run(work, name):
         check("stick: L2 error of u against the Bagnold profile", r["L2"],
               1.5e-3)
         u0 = wall_speed(case, latest)
+        # a sticking face's wall value is exactly zero (valueFraction 1)
         check("stick: base velocity (written wall value) / surface velocity",
-              u0 / r["surfaceExact"], 1e-3)
+              u0 / r["surfaceExact"], 1e-12)
         return
     # No relaxationFactors: v1912's fvMatrix::relax(), even with factor 1,
     # adds max - min of a wall's internal coefficients (the normal one of
