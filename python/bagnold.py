@@ -42,16 +42,21 @@ class BagnoldLayer:
         return float(self.velocity(self.H))
 
 
+def levels(layer, y, u):
+    """One value per cell height: the cells along the slope that share a
+    height averaged; sorted by height."""
+    y, u = np.asarray(y), np.asarray(u)
+    key = np.round(y/layer.H, 9)
+    _, index = np.unique(key, return_inverse=True)
+    count = np.bincount(index)
+    return np.bincount(index, weights=y)/count, np.bincount(index, weights=u)/count
+
+
 def compare(layer, y, u):
     """L2 relative error of u over the cell heights inside the layer
     (centres below H; cells at one height averaged) and the relative error of the surface velocity, the computed
     one extrapolated linearly from the two top cells of the layer."""
-    y, u = np.asarray(y), np.asarray(u)
-    # several cells along the slope share a height: average them
-    key = np.round(y/layer.H, 9)
-    levels, index = np.unique(key, return_inverse=True)
-    y = np.bincount(index, weights=y)/np.bincount(index)
-    u = np.bincount(index, weights=u)/np.bincount(index)
+    y, u = levels(layer, y, u)
     inside = y < layer.H
     ue = layer.velocity(y[inside])
     l2 = math.sqrt(np.sum((u[inside] - ue)**2)/np.sum(ue**2))

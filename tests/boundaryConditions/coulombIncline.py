@@ -86,11 +86,7 @@ def layer_profile(case, time):
     """Heights and along-slope velocities of the cells inside the layer,
     one per height (the two cells along the slope averaged)."""
     layer, _, _ = bagnold.layer_of(case)
-    y, u = bagnold.profile(case, time)
-    key = np.round(y / layer.H, 9)
-    levels, index = np.unique(key, return_inverse=True)
-    y = np.bincount(index, weights=y) / np.bincount(index)
-    u = np.bincount(index, weights=u) / np.bincount(index)
+    y, u = bagnold.levels(layer, *bagnold.profile(case, time))
     inside = y < layer.H
     return layer, y[inside], u[inside]
 

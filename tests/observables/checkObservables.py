@@ -40,6 +40,8 @@ import sys
 
 import numpy as np
 
+import drumObservables as dob
+
 failures = []
 
 
@@ -50,14 +52,6 @@ def check(name, value, expected, tol):
           % ("ok" if ok else "FAILED", name, value, expected, err, tol))
     if not ok:
         failures.append(name)
-
-
-def profile_header(path):
-    """The name-value pairs of a profile's second header line."""
-    with open(path) as f:
-        f.readline()
-        words = f.readline().lstrip("#").split()
-    return {k: float(v) for k, v in zip(words[0::2], words[1::2])}
 
 
 def main():
@@ -110,8 +104,7 @@ def main():
                 check("t=%s %s surface points (%d) off the line"
                       % (tname, where, len(s)), res, 0, 1e-9)
             p = np.loadtxt(os.path.join(d, "profile_%s.xy" % where), ndmin=2)
-            meta = profile_header(os.path.join(d, "profile_%s.xy" % where))
-            dS = meta["d_surface"]
+            dS = dob.profile(out, tname, where)["d_surface"]
             check("t=%s %s profile alpha at the local surface d = %.6g"
                   % (tname, where, dS),
                   np.interp(dS, p[:, 0], p[:, 10]), 0.5, 1e-9)
