@@ -4,8 +4,8 @@
 # both rates, a zero axis, no origin, no axis, a rate Function1 without an
 # integral, a repeating table), a bad progressInterval (controlDict), a
 # negative sigma (transportProperties), and bad PIMPLE pressureReference,
-# hydrostaticReference, buoyancyPotential, buoyancyLayers and airDamping
-# entries (fvSolution). The good case runs (control).
+# hydrostaticReference, buoyancyPotential, buoyancyLayers, airDamping and
+# consistentMaxRatio entries (fvSolution). The good case runs (control).
 . "$RGIF_TESTS/testFunctions"
 
 cp -r "$RGIF_TESTS/solver/rigidBox" good
@@ -108,5 +108,11 @@ expectFatal badDampingAlpha "$fvs" "'alphaMax'" "0 < alphaMax <= 0.5"
 newCase badDampingKey
 foamDictionary -entry PIMPLE/airDamping -add "{ timeScale 1e-3; tau 1; }" badDampingKey/$fvs > /dev/null
 expectFatal badDampingKey "$fvs" "'tau'" "timeScale and alphaMax"
+
+# consistent (SIMPLEC) coupling: the ratio limit
+newCase badConsistentRatio
+foamDictionary -entry PIMPLE/consistent -add yes badConsistentRatio/$fvs > /dev/null
+foamDictionary -entry PIMPLE/consistentMaxRatio -add 0.5 badConsistentRatio/$fvs > /dev/null
+expectFatal badConsistentRatio "$fvs" "'consistentMaxRatio'" ">= 1"
 
 echo "bad input: passed"

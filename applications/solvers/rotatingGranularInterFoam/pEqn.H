@@ -31,30 +31,60 @@ Description
         adjustPhi(phiHbyA, U, p_rgh);
     }
 
-    surfaceScalarField phig
+    // The face forces without p_rgh, a flux per unit rAU
+    surfaceScalarField faceForceFlux
     (
         (
             mixture.surfaceTension()
           ? mixture.surfaceTensionForce() - ghfB*fvc::snGrad(rho)
           : -ghfB*fvc::snGrad(rho)
-        )*rAUf*mesh.magSf()
+        )*mesh.magSf()
     );
 
     if (gParForce)
     {
-        phig += tgParForce()*rAUf;
+        faceForceFlux += tgParForce();
     }
+
+    // SIMPLEC (PIMPLE consistent yes): the pressure acts through
+    // rAtU = 1/(A - H1), as if the neighbours moved with the cell. In a
+    // bed where the viscous coefficients dominate A, rAU sees only the
+    // cell and the correctors relax the viscous coupling one sweep at a
+    // time. The old forces move from rAU to rAtU so that a converged
+    // corrector gives interFoam's solution.
+    tmp<volScalarField> trAtU(rAU);
+    tmp<surfaceScalarField> trAtUf(rAUf);
+
+    if (pimple.consistent())
+    {
+        trAtU = 1.0/max(1.0/rAU - UEqn.H1(), 1.0/(consistentMaxRatio*rAU));
+        trAtUf = fvc::interpolate(trAtU());
+
+        const surfaceScalarField oldForceFlux
+        (
+            faceForceFlux - fvc::snGrad(p_rgh)*mesh.magSf()
+        );
+
+        phiHbyA += (rAUf - trAtUf())*oldForceFlux;
+        HbyA +=
+            (rAU - trAtU())*reconstructFlux(oldForceFlux, pimple.dict());
+    }
+
+    const volScalarField& rAtU = trAtU();
+    const surfaceScalarField& rAtUf = trAtUf();
+
+    const surfaceScalarField phig(rAtUf*faceForceFlux);
 
     phiHbyA += phig;
 
     // Update the pressure BCs to ensure flux consistency
-    constrainPressure(p_rgh, U, phiHbyA, rAUf);
+    constrainPressure(p_rgh, U, phiHbyA, rAtUf);
 
     while (pimple.correctNonOrthogonal())
     {
         fvScalarMatrix p_rghEqn
         (
-            fvm::laplacian(rAUf, p_rgh) == fvc::div(phiHbyA)
+            fvm::laplacian(rAtUf, p_rgh) == fvc::div(phiHbyA)
         );
 
         p_rghEqn.setReference(pRefCell, getRefCellValue(p_rgh, pRefCell));
@@ -68,7 +98,12 @@ Description
             p_rgh.relax();
 
             U = HbyA
-              + rAU*reconstructFlux((phig - p_rghEqn.flux())/rAUf, pimple.dict());
+              + rAtU
+               *reconstructFlux
+                (
+                    (phig - p_rghEqn.flux())/rAtUf,
+                    pimple.dict()
+                );
             U.correctBoundaryConditions();
             fvOptions.correct(U);
         }

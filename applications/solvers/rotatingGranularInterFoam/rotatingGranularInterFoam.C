@@ -150,6 +150,7 @@ int main(int argc, char *argv[])
 
     #include "createProgress.H"
     #include "createFaultControls.H"
+    #include "createCouplingControls.H"
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
     Info<< "\nStarting time loop\n" << endl;
@@ -159,6 +160,7 @@ int main(int argc, char *argv[])
         #include "readTimeControls.H"
         #include "readProgressControls.H"
         #include "readFaultControls.H"
+        #include "readCouplingControls.H"
         surfaceRef.read(pimple.dict());
         damping.read(pimple.dict());
         buoyancy.read(pimple.dict());

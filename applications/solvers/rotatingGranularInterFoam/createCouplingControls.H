@@ -1,0 +1,10 @@
+/*---------------------------------------------------------------------------*\
+    rotatingGranularInterFoam, an add-on to OpenFOAM; GPL-3.0-or-later.
+
+Description
+    The pressure-velocity coupling's limit (pEqn.H), read and validated
+    before the first time step.
+\*---------------------------------------------------------------------------*/
+
+scalar consistentMaxRatio = 1e4;
+#include "readCouplingControls.H"
