@@ -1,6 +1,7 @@
 # Rotating-drum case generator (bin/makeDrumCase): input validation, meshes
 # and exact initial fill, and the quiescent drum with the packaged interFoam
 rgif_test(drumCase.validation validation.sh TIMEOUT 120 LABELS drum quick)
+rgif_test(drumCase.thesisPreset thesisPreset.sh TIMEOUT 120 LABELS drum quick)
 rgif_test(drumCase.meshFill meshFill.sh TIMEOUT 300 LABELS drum quick)
 rgif_test(drumCase.quiescent quiescent.sh TIMEOUT 300 LABELS drum quick)
 rgif_test(drumCase.solverAtRest solverAtRest.sh TIMEOUT 300 LABELS drum quick solver)
