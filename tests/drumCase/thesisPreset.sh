@@ -16,6 +16,20 @@ value()
     foamDictionary -entry "$2" -value "$1" 2> /dev/null
 }
 
+# same NAME WANT GOT: numbers compare as numbers (1e-08 and 1e-8), words
+# as text
+same()
+{
+    if isNumber "$2" && isNumber "$3"
+    then
+        awk -v a="$2" -v b="$3" 'BEGIN { exit !(a == b) }'
+    else
+        [ "$2" = "$3" ]
+    fi || fail "$1: preset $2, makeDrumCase $3"
+    echo "ok: $1 = $3"
+    checked=$((checked + 1))
+}
+
 checked=0
 compare()
 {
@@ -28,17 +42,7 @@ compare()
         want=$(value "$file" "$dict/$key")
         got=$(value "$case_file" "$dict/$key") \
             || fail "$case_file has no $dict/$key (preset: $want)"
-        # numbers compare as numbers (1e-08 and 1e-8), words as text
-        if isNumber "$want" && isNumber "$got"
-        then
-            awk -v a="$want" -v b="$got" 'BEGIN { exit !(a == b) }' \
-                || fail "$dict/$key: preset $want, makeDrumCase $got"
-        else
-            [ "$want" = "$got" ] \
-                || fail "$dict/$key: preset $want, makeDrumCase $got"
-        fi
-        echo "ok: $dict/$key = $got"
-        checked=$((checked + 1))
+        same "$dict/$key" "$want" "$got"
     done
 }
 
@@ -49,20 +53,14 @@ do
 done
 for field in U p_rgh
 do
-    want=$(value "$presets/fvSolution.thesis" PIMPLE/residualControl/$field/tolerance)
-    got=$(value case/system/fvSolution PIMPLE/residualControl/$field/tolerance)
-    awk -v a="$want" -v b="$got" 'BEGIN { exit !(a == b) }' \
-        || fail "residualControl/$field/tolerance: preset $want, makeDrumCase $got"
-    checked=$((checked + 1))
+    key=PIMPLE/residualControl/$field/tolerance
+    same "$key" "$(value "$presets/fvSolution.thesis" $key)" \
+        "$(value case/system/fvSolution $key)"
 done
 for key in maxCo maxAlphaCo maxDeltaT adjustTimeStep
 do
-    want=$(value "$presets/controlDict.thesis" $key)
-    got=$(value case/system/controlDict $key)
-    [ "$want" = "$got" ] || awk -v a="$want" -v b="$got" 'BEGIN { exit !(a == b) }' \
-        || fail "controlDict $key: preset $want, makeDrumCase $got"
-    echo "ok: controlDict $key = $got"
-    checked=$((checked + 1))
+    same "controlDict $key" "$(value "$presets/controlDict.thesis" $key)" \
+        "$(value case/system/controlDict $key)"
 done
 [ "$checked" -ge 25 ] || fail "only $checked entries compared"
 echo "thesisPreset: $checked entries of the thesis preset match"

@@ -42,12 +42,24 @@ Description
     );
     const surfaceScalarField& ghfB = tghfB();
 
-    // Periodic body force rho gPar on the faces, rhof (gPar . Sf) (only
-    // with gravity along translational cyclics); pEqn uses it too
-    tmp<surfaceScalarField> tgParForce;
+    // The face forces without p_rgh, as fluxes per unit rAU: surface
+    // tension (only when on), the buoyancy and the periodic body force
+    // rhof (gPar . Sf) (only with gravity along translational cyclics).
+    // Fixed within an outer loop; the predictor and every corrector of
+    // pEqn.H use them.
+    surfaceScalarField faceForceFlux
+    (
+        "faceForceFlux",
+        (
+            mixture.surfaceTension()
+          ? mixture.surfaceTensionForce() - ghfB*fvc::snGrad(rho)
+          : -ghfB*fvc::snGrad(rho)
+        )*mesh.magSf()
+    );
+
     if (gParForce)
     {
-        tgParForce =
+        faceForceFlux +=
             fvc::interpolate(rho)
            *(dimensionedVector("gPar", dimAcceleration, gPar) & mesh.Sf());
     }
@@ -79,25 +91,16 @@ Description
 
     if (pimple.momentumPredictor())
     {
-        // Face forces per unit area, without p_rgh
-        tmp<surfaceScalarField> tfaceForce
+        solve
         (
-            mixture.surfaceTension()
-          ? mixture.surfaceTensionForce() - ghfB*fvc::snGrad(rho)
-          : -ghfB*fvc::snGrad(rho)
+            UEqn
+         ==
+            reconstructFlux
+            (
+                faceForceFlux - fvc::snGrad(p_rgh)*mesh.magSf(),
+                pimple.dict()
+            )
         );
-
-        surfaceScalarField faceForceFlux
-        (
-            (tfaceForce - fvc::snGrad(p_rgh))*mesh.magSf()
-        );
-
-        if (gParForce)
-        {
-            faceForceFlux += tgParForce();
-        }
-
-        solve(UEqn == reconstructFlux(faceForceFlux, pimple.dict()));
 
         fvOptions.correct(U);
     }

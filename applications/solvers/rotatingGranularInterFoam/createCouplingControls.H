@@ -6,5 +6,6 @@ Description
     before the first time step.
 \*---------------------------------------------------------------------------*/
 
-scalar consistentMaxRatio = 1e4;
+const scalar consistentMaxRatioDefault = 1e4;
+scalar consistentMaxRatio = consistentMaxRatioDefault;
 #include "readCouplingControls.H"

@@ -5,10 +5,10 @@
 
 Description
     Pressure equation in the balanced face-flux form of interFoam, static
-    mesh. phig holds the face forces: surface tension (only when on),
-    -ghfB snGrad(rho) (gravity normal to the periodic directions and the
-    centrifugal potential; ghfB from UEqn.H) and the periodic body force
-    rhof (gPar . Sf).
+    mesh. phig = rAUf faceForceFlux, the face forces of UEqn.H: surface
+    tension (only when on), -ghfB snGrad(rho) (gravity normal to the
+    periodic directions and the centrifugal potential) and the periodic
+    body force rhof (gPar . Sf).
     p = p_rgh + rho gh, then referenced (referencePressure.H): p = 0 on the
     free surface, or p = pRefValue in the reference cell.
 \*---------------------------------------------------------------------------*/
@@ -29,21 +29,6 @@ Description
     if (p_rgh.needReference())
     {
         adjustPhi(phiHbyA, U, p_rgh);
-    }
-
-    // The face forces without p_rgh, a flux per unit rAU
-    surfaceScalarField faceForceFlux
-    (
-        (
-            mixture.surfaceTension()
-          ? mixture.surfaceTensionForce() - ghfB*fvc::snGrad(rho)
-          : -ghfB*fvc::snGrad(rho)
-        )*mesh.magSf()
-    );
-
-    if (gParForce)
-    {
-        faceForceFlux += tgParForce();
     }
 
     // SIMPLEC (PIMPLE consistent yes): the pressure acts through

@@ -14,7 +14,11 @@ Description
     const dictionary& pimpleDict = pimple.dict();
 
     consistentMaxRatio =
-        pimpleDict.lookupOrDefault<scalar>("consistentMaxRatio", 1e4);
+        pimpleDict.lookupOrDefault<scalar>
+        (
+            "consistentMaxRatio",
+            consistentMaxRatioDefault
+        );
 
     if (!(consistentMaxRatio >= 1) || !std::isfinite(consistentMaxRatio))
     {
@@ -22,6 +26,7 @@ Description
             << "Entry 'consistentMaxRatio' in " << pimpleDict.name()
             << " is " << consistentMaxRatio << ": the largest rAtU/rAU of"
             << " the consistent (SIMPLEC) coupling, allowed range: a number"
-            << " >= 1 (default 1e4)" << nl << exit(FatalIOError);
+            << " >= 1 (default " << consistentMaxRatioDefault << ")" << nl
+            << exit(FatalIOError);
     }
 }
