@@ -178,8 +178,16 @@ import json, sys
 import numpy as np
 import drumObservables as dob
 import drumSweep as ds
+import foamCase
 
 out = dob.output_dir("steady/rpm15")
+# the history's sampling: every executeInterval steps of at most maxDeltaT
+# (the write times may stretch a step by a little); a lost segment of the
+# run (a restart that dropped its history) leaves a far larger gap
+sampling = float(foamCase.entry("steady/rpm15", "system/controlDict",
+                                "maxDeltaT")) * \
+    float(foamCase.entry("steady/rpm15", "system/controlDict",
+                         "functions/drumObservables/executeInterval"))
 s = dob.summary(out)
 h = dob.history(out)
 row = ds.read_csv("steady/sweep.csv")[0]
@@ -200,9 +208,10 @@ check("CSV steady and revolutions as the summary",
 t = h["time"]
 gaps = np.diff(t)
 check("history continuous from the start to the last time",
-      t[0] < 0.01 and abs(t[-1] - rev * 4) < 1e-6 and gaps.max() < 0.02
-      and (gaps > 0).all(),
-      "t = %.4g .. %.6g, largest gap %.3g s" % (t[0], t[-1], gaps.max()))
+      t[0] < sampling and abs(t[-1] - rev * 4) < 1e-6
+      and gaps.max() < 1.5 * sampling and (gaps > 0).all(),
+      "t = %.4g .. %.6g, largest gap %.3g s, sampling %.3g s"
+      % (t[0], t[-1], gaps.max(), sampling))
 sys.exit(1 if bad else 0)
 PYEOF
 
