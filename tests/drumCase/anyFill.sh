@@ -40,9 +40,9 @@ run()
 {
     local case="$1" fill="$2" kv
     shift 2
-    # maxDeltaT 1e-3 s, the step of the measurements above: under the
-    # default 4e-3 s the first avalanche comes later and t = 3 s falls into
-    # it (fill 0.5: ratio 2.43 at 3 s), while the rolling bed's air is as
+    # maxDeltaT 1e-3 s, the step of the measurements above: with a cap of
+    # 4e-3 s the first avalanche comes later and t = 3 s falls into it
+    # (fill 0.5: ratio 2.43 at 3 s), while the rolling bed's air is as
     # quiet (1.18 and 1.16 at 5 and 8 s, against 1.24 and 1.22 at 1e-3 s)
     runLogged "log.make.$case" makeDrumCase --2d --rpm 5 --fill "$fill" \
         --n-across $n --max-delta-t 1e-3 --end-time 3 --write-interval 3 \

@@ -33,8 +33,8 @@ omega=0.5235987756          # 5 rpm
 # drags the air under the bed, and the standard preset's viscous air
 # (1e-2) makes that drag load the bed (lab u_mid 0.571 against the drum
 # frame's 0.663 m/s, -14 %); the comparison is of the frames, not of the air
-# Both frames at the same steps (maxDeltaT 1e-3 s binds in both): under the
-# default 4e-3 s the lab frame's faster flow makes its Courant limit bind
+# Both frames at the same steps (maxDeltaT 1e-3 s binds in both): with a
+# cap of 4e-3 s the lab frame's faster flow makes its Courant limit bind
 # first, and the first avalanche, which is first order in the step
 # (doc/pressureVelocityCoupling.md), moved theta by 1.3 deg between frames
 common="--2d --n-across $n --beta 1 --max-delta-t 1e-3 --end-time $T --write-interval $T \
