@@ -68,12 +68,14 @@ makeDrumCase --no-mesh --rpm 30 fast > out.log 2>&1 || { cat out.log; fail "--rp
 grep -q "Fr = .*outside the rolling regime" out.log || fail "no Froude-number warning for 30 rpm"
 echo "ok: --rpm 30 warns: $(grep -m1 warning out.log)"
 
-# The step cap: 1e-3 s, rotating and at rest, where a larger cap set by
-# hand warns
+# The step: maxCo 0.25 under a 4e-3 s cap rotating, 1e-3 s at rest, where a
+# larger cap set by hand warns
 maxDeltaT() { foamDictionary -entry maxDeltaT -value "$1/system/controlDict"; }
+maxCo() { foamDictionary -entry maxCo -value "$1/system/controlDict"; }
 rm -rf rest restLarge
 makeDrumCase --no-mesh --rpm 0 rest > out.log 2>&1 || { cat out.log; fail "--rpm 0 failed"; }
-checkRange "maxDeltaT at 5 rpm (s)" "$(maxDeltaT fast)" 0.001 0.001
+checkRange "maxDeltaT at 30 rpm (s)" "$(maxDeltaT fast)" 0.004 0.004
+checkRange "maxCo at 30 rpm" "$(maxCo fast)" 0.25 0.25
 checkRange "maxDeltaT at rest (s)" "$(maxDeltaT rest)" 0.001 0.001
 grep -q warning out.log && fail "--rpm 0 warned: $(grep warning out.log)"
 makeDrumCase --no-mesh --rpm 0 --max-delta-t 4e-3 restLarge > out.log 2>&1 \
