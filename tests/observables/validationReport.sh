@@ -198,3 +198,20 @@ runLogged log.felix drumValidation --report-only --work parts --doc doc.md --plo
 grep -F "| h_wall ~ Omega^0.37 (their measurement" doc.md | grep -q "Omega^0.370 +- 0.000 (4 rates) | reproduced" \
     || { grep -F "their measurement" doc.md; fail "Felix et al.'s exponent was not found reproduced"; }
 echo "ok: Felix et al.'s drum reported"
+
+# --make-options reaches every case's makeDrumCase; options it refuses stop
+# the driver (exit 2) before the report is written
+cp doc.md doc.before
+if drumValidation --only rate --rates 5 --make-options "--max-co 0" --work refused \
+       --doc doc.md --plots plots > log.refused 2>&1
+then
+    cat log.refused; fail "drumValidation accepted --make-options \"--max-co 0\""
+fi
+grep -q -- "--average-window 1 --max-co 0$" log.refused \
+    || { cat log.refused; fail "the sweep command does not carry --make-options"; }
+grep -q "makeDrumCase: error: --max-co = 0.0 is out of range" log.refused \
+    || { cat log.refused; fail "makeDrumCase's range error on --max-co is not shown"; }
+grep -q "drumValidation: error: .*--make-options \"--max-co 0\".*not written" log.refused \
+    || { cat log.refused; fail "drumValidation's error does not name --make-options"; }
+cmp -s doc.md doc.before || fail "the report was written after the refused options"
+echo "ok: --make-options \"--max-co 0\" refused by makeDrumCase, the report untouched"
