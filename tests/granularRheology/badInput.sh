@@ -79,16 +79,8 @@ expectFail()
 {
     local name="$1" pattern="$2" log="log.bad.$1"
     nBad=$((nBad + 1))
-    if interFoam -case case > "$log" 2>&1
-    then
-        fail "$name: interFoam did not fail (log $PWD/$log)"
-    fi
-    grep -q "FOAM FATAL IO ERROR" "$log" \
-        || { tail -20 "$log"; fail "$name: no FOAM FATAL IO ERROR"; }
-    grep -qF -- "$pattern" "$log" \
-        || { tail -20 "$log"; fail "$name: the message does not name $pattern"; }
-    grep -q "transportProperties" "$log" \
-        || { tail -20 "$log"; fail "$name: the message does not name the file"; }
+    expectFatalIOError "$log" transportProperties "$pattern" -- \
+        interFoam -case case
     echo "ok: $name fails: $(grep -m1 -F -- "$pattern" "$log" | sed 's/^ *//')"
     reset
 }

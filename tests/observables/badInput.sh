@@ -18,16 +18,8 @@ do
     sed "/^$key /d" drumObservables.orig > system/drumObservables
     echo "$key $value;" >> system/drumObservables
     n=$((n + 1))
-    if postProcess -func drumObservables > log.bad$n 2>&1
-    then
-        fail "'$key $value' was accepted (log.bad$n)"
-    fi
-    grep -q "FOAM FATAL IO ERROR" log.bad$n \
-        || fail "'$key $value': no FatalIOError (log.bad$n)"
-    grep -q "'$key'" log.bad$n \
-        || fail "'$key $value': the message does not name $key (log.bad$n)"
-    grep -q 'in dictionary ".*drumObservables"' log.bad$n \
-        || fail "'$key $value': the message does not name the dictionary"
+    expectFatalIOError log.bad$n 'drumObservables"' "'$key'" -- \
+        postProcess -func drumObservables
     echo "ok: $key $value rejected: $(grep -m1 "'$key'" log.bad$n)"
 done <<'LIST'
 isoValue 1

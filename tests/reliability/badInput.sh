@@ -38,18 +38,8 @@ bad()
     (cd "$name" && eval "$*") || fail "$name: could not apply '$*'"
     local before after log="log.$name"
     before=$(caseSum "$name")
-    if rotatingGranularInterFoam -case "$name" > "$log" 2>&1
-    then
-        fail "$name ($*): the solver ran (expected FOAM FATAL IO ERROR)"
-    fi
-    grep -q "FOAM FATAL IO ERROR" "$log" \
-        || { tail -20 "$log"; fail "$name: no FOAM FATAL IO ERROR"; }
-    local msg
-    msg=$(sed -n '/FOAM FATAL IO ERROR/,/FOAM exiting/p' "$log")
-    grep -qF -- "$key" <<< "$msg" \
-        || { echo "$msg"; fail "$name: the message does not name $key"; }
-    grep -qF -- "$file" <<< "$msg" \
-        || { echo "$msg"; fail "$name: the message does not name the file $file"; }
+    expectFatalIOError "$log" "$file" "$key" -- \
+        rotatingGranularInterFoam -case "$name"
     if grep -q "^Time = " "$log"
     then
         [ "${firstStepOk:-0}" = 1 ] \

@@ -29,21 +29,8 @@ expectFatal()
 {
     local name="$1" file="$2"
     shift 2
-    if rotatingGranularInterFoam -case "$name" > "log.$name" 2>&1
-    then
-        fail "$name: the solver ran (expected FOAM FATAL IO ERROR)"
-    fi
-    grep -q "FOAM FATAL IO ERROR" "log.$name" \
-        || { tail -20 "log.$name"; fail "$name: no FOAM FATAL IO ERROR"; }
-    local msg
-    msg=$(sed -n '/FOAM FATAL IO ERROR/,/FOAM exiting/p' "log.$name")
-    for key in "$@"
-    do
-        grep -qF -- "$key" <<< "$msg" \
-            || { echo "$msg"; fail "$name: the message does not name '$key'"; }
-    done
-    grep -qF -- "$file" <<< "$msg" \
-        || { echo "$msg"; fail "$name: the message does not name the file $file"; }
+    expectFatalIOError "log.$name" "$file" "$@" -- \
+        rotatingGranularInterFoam -case "$name"
     echo "ok: $name stops: $(grep -m1 -E "Missing|Both|Entry|has no" "log.$name" | sed 's/^ *//')"
 }
 
