@@ -1,5 +1,5 @@
 #!/bin/bash
-# The drum at any fill (issue #13): rotating 2D drums (O-grid, 40 across,
+# The drum at any fill: rotating 2D drums (O-grid, 40 across,
 # 5 rpm, the thesis' grains, 3 s from rest) at fills 0.2 ... 0.8, with the
 # default references (PIMPLE pressureReference atmosphere,
 # hydrostaticReference freeSurface). At t = 3 s:

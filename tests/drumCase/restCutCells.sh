@@ -1,5 +1,5 @@
 #!/bin/bash
-# A drum at rest whose flat surface cuts cells (issue #13, item 2), with
+# A drum at rest whose flat surface cuts cells, with
 # the mu(I) grains and the settings makeDrumCase writes at Omega = 0:
 #   - PIMPLE buoyancyPotential cutLevel: the buoyancy flux takes, in every
 #     interface cell, the potential of the level surface that cuts that

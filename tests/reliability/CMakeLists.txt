@@ -1,4 +1,4 @@
-# Reliability (issue #8): bad input stops before the first time step and
+# Reliability: bad input stops before the first time step and
 # changes nothing; restarts (serial, after SIGKILL, from processor
 # directories) continue the same run; an incomplete time directory is
 # refused; a numerical blow-up stops with a message and writes no bad time

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Bad input (issue #8): every variant of a good 2D drum case (one entry
+# Bad input: every variant of a good 2D drum case (one entry
 # changed) must stop before the first time step with a FOAM FATAL IO ERROR
 # naming the keyword and the file, leave the case's files unchanged (same
 # checksum) and write no time directory; every bad makeDrumCase call must

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Interrupted run (issue #8): the solver is killed with SIGKILL while it
+# Interrupted run: the solver is killed with SIGKILL while it
 # runs (after at least two writes); the last complete time directory then
 # restarts cleanly (startFrom latestTime: same angle, it runs on). A
 # partially written time directory (simulated: a field removed, a field,

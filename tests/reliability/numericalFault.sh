@@ -1,5 +1,5 @@
 #!/bin/bash
-# Numerical faults (issue #8): a 2D drum forced to blow up stops with a
+# Numerical faults: a 2D drum forced to blow up stops with a
 # FatalError naming the reason, and no time directory holding the bad
 # step (or any non-finite value) is written, with floating-point trapping
 # (FOAM_SIGFPE, this environment's default) and without it

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Parallel round trip (issue #8): a 2D drum (20 cells across, 20 rpm, 0.3 s,
+# Parallel round trip: a 2D drum (20 cells across, 20 rpm, 0.3 s,
 # the grains avalanching) decomposed with METIS into 2, run with mpirun -np
 # 2, reconstructed: U, alpha.grains and p_rgh at the end match the serial
 # run to solver tolerance. The parallel DIC/DILU preconditioners differ

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Restart (issue #8): a 2D drum (20 cells across, 20 rpm, adjustable time
+# Restart: a 2D drum (20 cells across, 20 rpm, adjustable time
 # step, the grains avalanching) run to T = 0.4 s in one go, and separately to
 # T/2 = 0.2 s, stopped, restarted (startFrom latestTime) and run to T. The
 # restarted run must take the same time steps (v1912 restores deltaT,

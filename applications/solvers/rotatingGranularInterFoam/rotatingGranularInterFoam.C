@@ -120,7 +120,7 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
-    // Reliability checks (issue #8): a complete start time directory, two
+    // Reliability checks: a complete start time directory, two
     // phase names, wall slip in range; a numerical-fault guard every step
     #include "checkStartTime.H"
     #include "createMesh.H"
