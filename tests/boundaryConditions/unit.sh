@@ -68,5 +68,5 @@ grep -E "^(ok|FAILED)" log.Test-navierSlip
 grep -q "^FAILED" log.Test-navierSlip && fail "a check failed"
 nOk=$(grep -c "^ok" log.Test-navierSlip)
 [ "$nOk" -ge 40 ] || fail "only $nOk checks ran (expected >= 40)"
-grep -q "all checks passed" log.Test-navierSlip || fail "no final verdict"
+grep -q "^Test-navierSlip: \([0-9]*\) of \1 checks passed" log.Test-navierSlip || fail "no final verdict"
 echo "navierSlip unit test: $nOk checks passed"

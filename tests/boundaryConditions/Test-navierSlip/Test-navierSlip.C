@@ -39,21 +39,11 @@ Description
 #include "directFvPatchFieldMapper.H"
 #include "IStringStream.H"
 #include "OStringStream.H"
+#include "testChecks.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-static label nFailed = 0;
-
-static void check(const word& name, const scalar err, const scalar tol)
-{
-    const bool ok = (err <= tol);
-    Info<< (ok ? "ok: " : "FAILED: ") << name << " = " << err
-        << " (limit " << tol << ")" << endl;
-    if (!ok)
-    {
-        ++nFailed;
-    }
-}
+using namespace testChecks;
 
 
 static scalar maxDiff(const vectorField& a, const vectorField& b)
@@ -79,7 +69,7 @@ static tmp<vectorField> checkRelations
     const vectorField ucT(uc - nf*(nf & uc));
 
     const scalarField fExpected(1.0/(1.0 + lambda*dc));
-    check
+    checkError
     (
         label + ": max |valueFraction - 1/(1 + lambda deltaCoeffs)|",
         gMax(mag(pf.valueFraction() - fExpected)()),
@@ -87,19 +77,19 @@ static tmp<vectorField> checkRelations
     );
 
     const vectorField& uw = pf;
-    check
+    checkError
     (
         label + ": max |u_wall - lambda dc/(1 + lambda dc) u_c,t| / |u_c|",
         maxDiff(uw, (lambda*dc/(1.0 + lambda*dc))*ucT)/gMax(mag(uc)()),
         tol
     );
-    check
+    checkError
     (
         label + ": max |u_wall - lambda (u_c,t - u_wall) dc| / |u_c|",
         maxDiff(uw, lambda*dc*(ucT - uw))/gMax(mag(uc)()),
         tol
     );
-    check
+    checkError
     (
         label + ": max |u_wall . n| / |u_c|",
         gMax(mag(nf & uw)())/gMax(mag(uc)()),
@@ -108,13 +98,13 @@ static tmp<vectorField> checkRelations
 
     const vectorField sng(pf.snGrad());
     const scalar gradScale = gMax(mag(sng)());
-    check
+    checkError
     (
         label + ": max |snGrad - (u_wall - u_c) dc| / |snGrad|",
         maxDiff(sng, dc*(uw - uc))/gradScale,
         tol
     );
-    check
+    checkError
     (
         label + ": max |snGrad - (gradInternalCoeffs u_c + gradBoundaryCoeffs)|"
         " / |snGrad|",
@@ -126,7 +116,7 @@ static tmp<vectorField> checkRelations
         )/gradScale,
         tol
     );
-    check
+    checkError
     (
         label + ": max |u_wall - (valueInternalCoeffs u_c + valueBoundaryCoeffs)|"
         " / |u_c|",
@@ -185,7 +175,7 @@ int main(int argc, char *argv[])
             U.boundaryField()[patchi]
         );
 
-    check("slipLength() - lambda", ns.slipLength() - lambda, tol);
+    checkError("slipLength() - lambda", ns.slipLength() - lambda, tol);
 
     // Cell velocities with tangential (x, z) and normal (y) parts varying
     // along the wall
@@ -213,13 +203,12 @@ int main(int argc, char *argv[])
     if (lambda > 0)
     {
         const scalar change = maxDiff(uw0, uw1)/gMax(mag(uw0)());
-        Info<< (change > 1e-3 ? "ok: " : "FAILED: ")
-            << "the wall value changed with the mesh: max relative change "
-            << change << " (must exceed 1e-3)" << endl;
-        if (change <= 1e-3)
-        {
-            ++nFailed;
-        }
+        checkTrue
+        (
+            "the wall value changed with the mesh: max relative change "
+          + str(change) + " (must exceed 1e-3)",
+            change > 1e-3
+        );
     }
 
     // write() and re-read
@@ -236,8 +225,8 @@ int main(int argc, char *argv[])
         );
         const navierSlipFvPatchVectorField& re =
             refCast<const navierSlipFvPatchVectorField>(tre());
-        check("re-read: slipLength - lambda", re.slipLength() - lambda, tol);
-        check
+        checkError("re-read: slipLength - lambda", re.slipLength() - lambda, tol);
+        checkError
         (
             "re-read: max |u_wall(re-read) - u_wall| / |u_wall|",
             maxDiff(re, ns)/max(gMax(mag(ns)()), SMALL),
@@ -250,7 +239,7 @@ int main(int argc, char *argv[])
     {
         tmp<fvPatchVectorField> tcl(ns.clone(U));
         tcl.ref().evaluate();
-        check
+        checkError
         (
             "clone: max |u_wall(clone) - u_wall|",
             maxDiff(tcl(), ns),
@@ -264,7 +253,7 @@ int main(int argc, char *argv[])
             fvPatchVectorField::New(ns, patch, U, mapper)
         );
         tmapped.ref().evaluate();
-        check
+        checkError
         (
             "mapped: max |u_wall(mapped) - u_wall|",
             maxDiff(tmapped(), ns),
@@ -290,7 +279,7 @@ int main(int argc, char *argv[])
         tmp<fvPatchVectorField> tpf(fvPatchVectorField::New(patch, U, dict));
         const navierSlipFvPatchVectorField& pf =
             refCast<const navierSlipFvPatchVectorField>(tpf());
-        check("diameters: slipLength() - 0.1", pf.slipLength() - 0.1, tol);
+        checkError("diameters: slipLength() - 0.1", pf.slipLength() - 0.1, tol);
         checkRelations("diameters", pf, 0.1, tol);
     }
 
@@ -304,19 +293,14 @@ int main(int argc, char *argv[])
 
         const vectorField nf(patch.nf());
         const vectorField uc(pf.patchInternalField());
-        Info<< (pf.fullSlip() ? "ok: " : "FAILED: ")
-            << "slipLength inf is full slip" << endl;
-        if (!pf.fullSlip())
-        {
-            ++nFailed;
-        }
-        check
+        checkTrue("slipLength inf is full slip", pf.fullSlip());
+        checkError
         (
             "inf: max valueFraction",
             gMax(mag(pf.valueFraction())()),
             tol
         );
-        check
+        checkError
         (
             "inf: max |u_wall - (I - n n).u_c| / |u_c|",
             maxDiff(pf, uc - nf*(nf & uc))/gMax(mag(uc)()),
@@ -324,15 +308,7 @@ int main(int argc, char *argv[])
         );
     }
 
-    if (nFailed)
-    {
-        Info<< nl << "Test-navierSlip: " << nFailed << " check(s) FAILED"
-            << endl;
-        return 1;
-    }
-
-    Info<< nl << "Test-navierSlip: all checks passed" << nl << "End" << endl;
-    return 0;
+    return summary("Test-navierSlip");
 }
 
 

@@ -46,6 +46,7 @@ Description
 #include "muIRegularised.H"
 #include "frictionLaw.H"
 #include "IStringStream.H"
+#include "testChecks.H"
 
 #include <cmath>
 
@@ -56,42 +57,7 @@ namespace
 
 using namespace Foam;
 
-label nFailed = 0;
-label nChecks = 0;
-
-// Relative check |value - expected| <= tol max(|expected|, floor)
-void check
-(
-    const std::string& what,
-    const scalar value,
-    const scalar expected,
-    const scalar tol,
-    const scalar floor = VSMALL
-)
-{
-    ++nChecks;
-    const scalar err = mag(value - expected)/max(mag(expected), floor);
-    const bool ok = std::isfinite(value) && err <= tol;
-    if (!ok)
-    {
-        ++nFailed;
-    }
-    Info<< (ok ? "ok: " : "FAILED: ") << what.c_str() << " = " << value
-        << " (expected " << expected << ", rel. error " << err
-        << ", tol " << tol << ")" << endl;
-}
-
-
-void checkTrue(const std::string& what, const bool ok)
-{
-    ++nChecks;
-    if (!ok)
-    {
-        ++nFailed;
-    }
-    Info<< (ok ? "ok: " : "FAILED: ") << what.c_str() << endl;
-}
-
+using namespace testChecks;
 
 // The thesis' coefficients
 const scalar mu_s = 0.364;
@@ -247,9 +213,9 @@ label checkFields
         << nPoints - nCells << " boundary faces: " << nCapped
         << " capped, " << nZero << " zero, " << nFlow << " flowing" << endl;
 
-    check(tag + ": max rel. error of nuGranular", errNu, 0, tol, 1);
-    check(tag + ": max rel. error of I", errI, 0, tol, 1);
-    check(tag + ": max rel. error of muI", errMu, 0, tol, 1);
+    checkRel(tag + ": max rel. error of nuGranular", errNu, 0, tol, 1);
+    checkRel(tag + ": max rel. error of I", errI, 0, tol, 1);
+    checkRel(tag + ": max rel. error of muI", errMu, 0, tol, 1);
     checkTrue(tag + ": boundary faces compared", nPoints > nCells);
 
     return nCapped;
@@ -342,15 +308,15 @@ int main(int argc, char *argv[])
         dictionary dict(is);
         autoPtr<frictionLaw> jfp(frictionLaw::New(dict));
         checkTrue("default frictionLaw is JFP", jfp->type() == "JFP");
-        check("JFP mu(0) = mu_s", jfp->mu(0), mu_s, 0);
-        check("JFP mu(I0) = (mu_s + mu_2)/2", jfp->mu(I0), 0.5*(mu_s+mu_2),
+        checkRel("JFP mu(0) = mu_s", jfp->mu(0), mu_s, 0);
+        checkRel("JFP mu(I0) = (mu_s + mu_2)/2", jfp->mu(I0), 0.5*(mu_s+mu_2),
             1e-15);
-        check("JFP mu(1e12) -> mu_2", jfp->mu(1e12), mu_2, 1e-12);
-        check("JFP mu(VGREAT) = mu_2", jfp->mu(VGREAT), mu_2, 1e-15);
-        check("JFP mu(0.1)", jfp->mu(0.1), muJFP(0.1), 1e-14);
-        check("JFP mu(0.1), literal 0.364 + 0.285/3.79",
+        checkRel("JFP mu(1e12) -> mu_2", jfp->mu(1e12), mu_2, 1e-12);
+        checkRel("JFP mu(VGREAT) = mu_2", jfp->mu(VGREAT), mu_2, 1e-15);
+        checkRel("JFP mu(0.1)", jfp->mu(0.1), muJFP(0.1), 1e-14);
+        checkRel("JFP mu(0.1), literal 0.364 + 0.285/3.79",
             jfp->mu(0.1), 0.364 + 0.285/3.79, 1e-14);
-        check("JFP mu(-1) = mu_s (I < 0 as 0)", jfp->mu(-1), mu_s, 0);
+        checkRel("JFP mu(-1) = mu_s (I < 0 as 0)", jfp->mu(-1), mu_s, 0);
         checkTrue("JFP mu increasing",
             jfp->mu(0.01) < jfp->mu(0.1) && jfp->mu(0.1) < jfp->mu(1));
 
@@ -361,10 +327,10 @@ int main(int argc, char *argv[])
         dictionary dict2(is2);
         autoPtr<frictionLaw> lin(frictionLaw::New(dict2));
         checkTrue("frictionLaw linear selected", lin->type() == "linear");
-        check("linear mu(0) = mu_s", lin->mu(0), mu_s, 0);
-        check("linear mu(0.5) = mu_s + b/2", lin->mu(0.5), mu_s + 0.51,
+        checkRel("linear mu(0) = mu_s", lin->mu(0), mu_s, 0);
+        checkRel("linear mu(0.5) = mu_s + b/2", lin->mu(0.5), mu_s + 0.51,
             1e-15);
-        check("linear mu(0.5), literal 0.874", lin->mu(0.5), 0.874, 1e-15);
+        checkRel("linear mu(0.5), literal 0.874", lin->mu(0.5), 0.874, 1e-15);
     }
 
     Info<< nl << "Model muI: per-point values" << nl << endl;
@@ -381,38 +347,38 @@ int main(int argc, char *argv[])
             refCast<const granularViscosityModel>(model());
 
         checkTrue("muI selected", model->type() == "muI");
-        check("muI default nuMax = 100 m2/s", m.nuMax(), 100, 0);
-        check("muI rho_grain from the phase's rho", m.rhoGrain(), rhoG, 0);
-        check("muI etaMax = rho nuMax", m.etaMax(), rhoG*nuMax, 1e-15);
+        checkRel("muI default nuMax = 100 m2/s", m.nuMax(), 100, 0);
+        checkRel("muI rho_grain from the phase's rho", m.rhoGrain(), rhoG, 0);
+        checkRel("muI etaMax = rho nuMax", m.etaMax(), rhoG*nuMax, 1e-15);
 
         scalar I, mu, eta;
         m.evaluate(10, 1000, I, mu, eta);
-        check("I(10 1/s, 1000 Pa), literal", I, 0.007826237921249264,
+        checkRel("I(10 1/s, 1000 Pa), literal", I, 0.007826237921249264,
             1e-13);
-        check("mu(10 1/s, 1000 Pa), literal", mu, 0.3717764078479056,
+        checkRel("mu(10 1/s, 1000 Pa), literal", mu, 0.3717764078479056,
             1e-13);
-        check("eta(10 1/s, 1000 Pa), literal (Pa s)", eta,
+        checkRel("eta(10 1/s, 1000 Pa), literal (Pa s)", eta,
             37.17764078479056, 1e-13);
-        check("nu(10 1/s, 1000 Pa) = eta/rho (m2/s)", m.nuGrain(10, 1000),
+        checkRel("nu(10 1/s, 1000 Pa) = eta/rho (m2/s)", m.nuGrain(10, 1000),
             0.02529091209849698, 1e-13);
-        check("eta(0.1 1/s, 2000 Pa), literal", m.eta(0.1, 2000),
+        checkRel("eta(0.1 1/s, 2000 Pa), literal", m.eta(0.1, 2000),
             7281.130375060234, 1e-13);
-        check("eta(0.3 1/s, 5e4 Pa) formula", m.eta(0.3, 5e4),
+        checkRel("eta(0.3 1/s, 5e4 Pa) formula", m.eta(0.3, 5e4),
             etaThesis(0.3, 5e4, muJFP), 1e-13);
-        check("eta(1e-2 1/s, 1e5 Pa) = cap", m.eta(1e-2, 1e5),
+        checkRel("eta(1e-2 1/s, 1e5 Pa) = cap", m.eta(1e-2, 1e5),
             rhoG*nuMax, 0);
-        check("eta(1e-30 1/s, 1000 Pa) = cap", m.eta(1e-30, 1000),
+        checkRel("eta(1e-30 1/s, 1000 Pa) = cap", m.eta(1e-30, 1000),
             rhoG*nuMax, 0);
-        check("eta(0, 1000 Pa) = cap", m.eta(0, 1000), rhoG*nuMax, 0);
-        check("I(0, 1000 Pa) = 0", m.inertialNumber(0, 1000), 0, 0, 1);
-        check("mu(0, 1000 Pa) = mu_s", m.friction(0, 1000), mu_s, 0);
-        check("eta(10 1/s, 0 Pa) = 0", m.eta(10, 0), 0, 0, 1);
-        check("eta(0, 0 Pa) = 0", m.eta(0, 0), 0, 0, 1);
-        check("eta(10 1/s, -500 Pa) = 0", m.eta(10, -500), 0, 0, 1);
-        check("eta(0, -500 Pa) = 0", m.eta(0, -500), 0, 0, 1);
-        check("eta(10 1/s, 1e-12 Pa) -> 0 (~ mu_2 p/g)", m.eta(10, 1e-12),
+        checkRel("eta(0, 1000 Pa) = cap", m.eta(0, 1000), rhoG*nuMax, 0);
+        checkRel("I(0, 1000 Pa) = 0", m.inertialNumber(0, 1000), 0, 0, 1);
+        checkRel("mu(0, 1000 Pa) = mu_s", m.friction(0, 1000), mu_s, 0);
+        checkRel("eta(10 1/s, 0 Pa) = 0", m.eta(10, 0), 0, 0, 1);
+        checkRel("eta(0, 0 Pa) = 0", m.eta(0, 0), 0, 0, 1);
+        checkRel("eta(10 1/s, -500 Pa) = 0", m.eta(10, -500), 0, 0, 1);
+        checkRel("eta(0, -500 Pa) = 0", m.eta(0, -500), 0, 0, 1);
+        checkRel("eta(10 1/s, 1e-12 Pa) -> 0 (~ mu_2 p/g)", m.eta(10, 1e-12),
             mu_2*1e-13, 1e-3);
-        check("mu(10 1/s, 0 Pa) = mu_2 (I -> infinity)", m.friction(10, 0),
+        checkRel("mu(10 1/s, 0 Pa) = mu_2 (I -> infinity)", m.friction(10, 0),
             mu_2, 1e-15);
 
         bool allFinite = true;
@@ -452,39 +418,39 @@ int main(int argc, char *argv[])
 
         checkTrue("muIRegularised selected",
             model->type() == "muIRegularised");
-        check("default lambda_eta = 1e-3 1/s", m.lambdaEta(), 1e-3, 0);
-        check("default lambda_p = 1e-3 Pa", m.lambdaP(), 1e-3, 0);
-        check("default nuMax = 1e6 m2/s", m.nuMax(), 1e6, 0);
+        checkRel("default lambda_eta = 1e-3 1/s", m.lambdaEta(), 1e-3, 0);
+        checkRel("default lambda_p = 1e-3 Pa", m.lambdaP(), 1e-3, 0);
+        checkRel("default nuMax = 1e6 m2/s", m.nuMax(), 1e6, 0);
 
         // p_reg
-        check("p_reg(1000 Pa) -> p (rel. difference (lambda_p/2p)^2)",
+        checkRel("p_reg(1000 Pa) -> p (rel. difference (lambda_p/2p)^2)",
             m.pReg(1000), 1000, 1e-12);
-        check("p_reg(1000 Pa) = (p + sqrt(p^2 + lambda_p^2))/2",
+        checkRel("p_reg(1000 Pa) = (p + sqrt(p^2 + lambda_p^2))/2",
             m.pReg(1000), pRegExact(1000), 1e-15);
-        check("p_reg(1 Pa) = (1 + sqrt(1 + 1e-6))/2", m.pReg(1),
+        checkRel("p_reg(1 Pa) = (1 + sqrt(1 + 1e-6))/2", m.pReg(1),
             pRegExact(1), 1e-15);
-        check("p_reg(0) = lambda_p/2", m.pReg(0), 0.5e-3, 1e-15);
-        check("p_reg(-1e-3 Pa) = (sqrt 2 - 1) 1e-3/2", m.pReg(-1e-3),
+        checkRel("p_reg(0) = lambda_p/2", m.pReg(0), 0.5e-3, 1e-15);
+        checkRel("p_reg(-1e-3 Pa) = (sqrt 2 - 1) 1e-3/2", m.pReg(-1e-3),
             0.5e-3*(std::sqrt(2.0) - 1), 1e-12);
-        check("p_reg(-1e4 Pa) = lambda_p^2/(4 |p|) (-> 0)", m.pReg(-1e4),
+        checkRel("p_reg(-1e4 Pa) = lambda_p^2/(4 |p|) (-> 0)", m.pReg(-1e4),
             1e-6/4e4, 1e-8);
         checkTrue("p_reg(-1e4 Pa) > 0", m.pReg(-1e4) > 0);
-        check("p_reg(-1e8 Pa) = lambda_p^2/(4 |p|) = 2.5e-15 (-> 0)",
+        checkRel("p_reg(-1e8 Pa) = lambda_p^2/(4 |p|) = 2.5e-15 (-> 0)",
             m.pReg(-1e8), 2.5e-15, 1e-8);
 
         // Limits
-        check("gammaDot = 10 >> lambda_eta, p = 1000 >> lambda_p: "
+        checkRel("gammaDot = 10 >> lambda_eta, p = 1000 >> lambda_p: "
             "eta -> muI's eta (literal)", m.eta(10, 1000),
             37.17764078479056, 1e-8);
-        check("gammaDot = 10, p = 1000: eta formula", m.eta(10, 1000),
+        checkRel("gammaDot = 10, p = 1000: eta formula", m.eta(10, 1000),
             etaReg(10, 1000), 1e-13);
-        check("gammaDot = 0: eta = mu_s p_reg/lambda_eta, literal",
+        checkRel("gammaDot = 0: eta = mu_s p_reg/lambda_eta, literal",
             m.eta(0, 1000), 364000.00000009104, 1e-13);
-        check("gammaDot = 0, p = 1000 Pa: mu = mu_s", m.friction(0, 1000),
+        checkRel("gammaDot = 0, p = 1000 Pa: mu = mu_s", m.friction(0, 1000),
             mu_s, 0);
-        check("gammaDot = 1e-3, p = 50 Pa: formula", m.eta(1e-3, 50),
+        checkRel("gammaDot = 1e-3, p = 50 Pa: formula", m.eta(1e-3, 50),
             etaReg(1e-3, 50), 1e-13);
-        check("gammaDot = 1, p = 0: eta = mu(I(lambda_p/2)) lambda_p/2/"
+        checkRel("gammaDot = 1, p = 0: eta = mu(I(lambda_p/2)) lambda_p/2/"
             "sqrt(1 + lambda_eta^2)", m.eta(1, 0), etaReg(1, 0), 1e-13);
         checkTrue("p = -1e4 Pa: 0 < eta < 1e-10 Pa s (-> 0)",
             m.eta(1, -1e4) > 0 && m.eta(1, -1e4) < 1e-10);
@@ -539,9 +505,9 @@ int main(int argc, char *argv[])
                 );
             }
         }
-        check("strain rate in the cells = gammaDot (max rel. error)",
+        checkRel("strain rate in the cells = gammaDot (max rel. error)",
             errC, 0, 1e-10, 1);
-        check("strain rate on the boundary = gammaDot (max rel. error)",
+        checkRel("strain rate on the boundary = gammaDot (max rel. error)",
             errB, 0, 1e-10, 1);
     }
 
@@ -720,24 +686,14 @@ int main(int argc, char *argv[])
         const volScalarField& mu =
             mesh.lookupObject<volScalarField>("muI");
 
-        check("rest: min nu = nuMax", gMin(nu), nuMax, 0);
-        check("rest: max nu = nuMax", gMax(nu), nuMax, 0);
-        check("rest: wall nu = nuMax", gMin(model->nu(0)()), nuMax, 0);
-        check("rest: max I = 0", gMax(I), 0, 0, 1);
-        check("rest: mu = mu_s", gMax(mu), mu_s, 0);
+        checkRel("rest: min nu = nuMax", gMin(nu), nuMax, 0);
+        checkRel("rest: max nu = nuMax", gMax(nu), nuMax, 0);
+        checkRel("rest: wall nu = nuMax", gMin(model->nu(0)()), nuMax, 0);
+        checkRel("rest: max I = 0", gMax(I), 0, 0, 1);
+        checkRel("rest: mu = mu_s", gMax(mu), mu_s, 0);
     }
 
-    Info<< nl << nChecks - nFailed << " of " << nChecks << " checks passed"
-        << endl;
-
-    if (nFailed)
-    {
-        Info<< "FAILED: " << nFailed << " checks" << endl;
-        return 1;
-    }
-
-    Info<< "End" << endl;
-    return 0;
+    return summary("Test-granularRheology");
 }
 
 

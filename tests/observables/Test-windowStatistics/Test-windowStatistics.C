@@ -47,6 +47,7 @@ Description
 #include "argList.H"
 #include "windowStatistics.H"
 #include "Random.H"
+#include "testChecks.H"
 
 #include <cmath>
 #include <limits>
@@ -58,38 +59,7 @@ using namespace Foam;
 namespace
 {
 
-label nFailed = 0;
-label nChecks = 0;
-
-void check
-(
-    const std::string& what,
-    const scalar value,
-    const scalar expected,
-    const scalar tol
-)
-{
-    ++nChecks;
-    const scalar err = mag(value - expected);
-    const bool ok = std::isfinite(err) && err <= tol;
-    if (!ok)
-    {
-        ++nFailed;
-    }
-    Info<< (ok ? "ok: " : "FAILED: ") << what.c_str() << " = " << value
-        << ", expected " << expected << " (tolerance " << tol << ")"
-        << endl;
-}
-
-void checkTrue(const std::string& what, const bool ok)
-{
-    ++nChecks;
-    if (!ok)
-    {
-        ++nFailed;
-    }
-    Info<< (ok ? "ok: " : "FAILED: ") << what.c_str() << endl;
-}
+using namespace testChecks;
 
 const scalar NaN = std::numeric_limits<scalar>::quiet_NaN();
 
@@ -115,11 +85,11 @@ int main(int argc, char *argv[])
         }
         const windowStatistics::result r =
             windowStatistics::compute(t, x, 0, 8);
-        check("constant: mean", r.mean, 3.25, 1e-14);
-        check("constant: std", r.stdDev, 0, 1e-14);
-        check("constant: stdErr", r.stdErr, 0, 1e-14);
-        check("constant: drift", r.drift, 0, 1e-14);
-        check("constant: batches", r.nBatches, 8, 0);
+        checkAbs("constant: mean", r.mean, 3.25, 1e-14);
+        checkAbs("constant: std", r.stdDev, 0, 1e-14);
+        checkAbs("constant: stdErr", r.stdErr, 0, 1e-14);
+        checkAbs("constant: drift", r.drift, 0, 1e-14);
+        checkAbs("constant: batches", r.nBatches, 8, 0);
         checkTrue("constant: steady", r.steady);
     }
 
@@ -141,10 +111,10 @@ int main(int argc, char *argv[])
         const windowStatistics::result r =
             windowStatistics::compute(t, x, 0, 8);
         const scalar w1 = 0.4995, w2 = 1 - w1;
-        check("two levels: time-weighted mean", r.mean, w1 + 3*w2, 1e-12);
-        check("two levels: time-weighted std", r.stdDev, 2*std::sqrt(w1*w2), 1e-12);
-        check("two levels: window start", r.start, 0, 0);
-        check("two levels: window end", r.end, 10, 0);
+        checkAbs("two levels: time-weighted mean", r.mean, w1 + 3*w2, 1e-12);
+        checkAbs("two levels: time-weighted std", r.stdDev, 2*std::sqrt(w1*w2), 1e-12);
+        checkAbs("two levels: window start", r.start, 0, 0);
+        checkAbs("two levels: window end", r.end, 10, 0);
         const scalar plain = (500 + 3*11)/511.0;
         checkTrue
         (
@@ -164,9 +134,9 @@ int main(int argc, char *argv[])
         const scalarList x({10, 1, NaN, 2, 4});
         const windowStatistics::result r =
             windowStatistics::compute(t, x, 0.5, 8);
-        check("tStart/NaN: samples", r.n, 3, 0);
-        check("tStart/NaN: mean", r.mean, (1*1 + 2*1.5 + 4*0.5)/3, 1e-14);
-        check("tStart/NaN: batches (too few samples)", r.nBatches, 0, 0);
+        checkAbs("tStart/NaN: samples", r.n, 3, 0);
+        checkAbs("tStart/NaN: mean", r.mean, (1*1 + 2*1.5 + 4*0.5)/3, 1e-14);
+        checkAbs("tStart/NaN: batches (too few samples)", r.nBatches, 0, 0);
         checkTrue("tStart/NaN: no stdErr", !std::isfinite(r.stdErr));
         checkTrue("tStart/NaN: not steady", !r.steady);
     }
@@ -182,10 +152,10 @@ int main(int argc, char *argv[])
         }
         const windowStatistics::result r =
             windowStatistics::compute(t, x, 0, 8);
-        check("trend: mean", r.mean, 8, 1e-9);
-        check("trend: drift", r.drift, 8, 1e-9);
+        checkAbs("trend: mean", r.mean, 8, 1e-9);
+        checkAbs("trend: drift", r.drift, 8, 1e-9);
         checkTrue("trend: not steady", !r.steady);
-        check("trend: driftStdErr", r.driftStdErr, 0, 1e-9);
+        checkAbs("trend: driftStdErr", r.driftStdErr, 0, 1e-9);
     }
 
     // AR(1) replicates
@@ -220,8 +190,8 @@ int main(int argc, char *argv[])
             steadyTrend += windowStatistics::compute(t, xt, 0, 8).steady;
         }
         Info<< "    AR(1): exact standard error " << exactSE << endl;
-        check("AR(1): mean stdErr / exact", seSum/M/exactSE, 1, 0.1);
-        check("AR(1): coverage of mean +- 2 stdErr", scalar(covered)/M, 0.91, 0.06);
+        checkAbs("AR(1): mean stdErr / exact", seSum/M/exactSE, 1, 0.1);
+        checkAbs("AR(1): coverage of mean +- 2 stdErr", scalar(covered)/M, 0.91, 0.06);
         checkTrue
         (
             "AR(1): std/sqrt(N) covers less than half (control): "
@@ -242,15 +212,7 @@ int main(int argc, char *argv[])
         );
     }
 
-    Info<< nl << (nChecks - nFailed) << " of " << nChecks
-        << " checks passed" << nl << endl;
-    if (nFailed)
-    {
-        Info<< "FAILED: " << nFailed << " checks" << endl;
-        return 1;
-    }
-    Info<< "End" << endl;
-    return 0;
+    return summary("Test-windowStatistics");
 }
 
 

@@ -48,6 +48,7 @@ Description
 #include "cyclicGravitySplit.H"
 #include "IStringStream.H"
 #include "mathematicalConstants.H"
+#include "testChecks.H"
 
 #include <cmath>
 
@@ -58,51 +59,7 @@ namespace
 
 using namespace Foam;
 
-label nFailed = 0;
-label nChecks = 0;
-
-void report(const std::string& what, const scalar err, const scalar tol)
-{
-    ++nChecks;
-    const bool ok = std::isfinite(err) && err <= tol;
-    if (!ok)
-    {
-        ++nFailed;
-    }
-    Info<< (ok ? "ok: " : "FAILED: ") << what.c_str() << ": error " << err
-        << " (tolerance " << tol << ")" << endl;
-}
-
-void checkScalar
-(
-    const std::string& what,
-    const scalar value,
-    const scalar expected,
-    const scalar tol
-)
-{
-    Info<< "    " << what.c_str() << " = " << value << ", expected "
-        << expected << endl;
-    report(what, mag(value - expected), tol);
-}
-
-void checkVector
-(
-    const std::string& what,
-    const vector& value,
-    const vector& expected,
-    const scalar tol
-)
-{
-    Info<< "    " << what.c_str() << " = " << value << ", expected "
-        << expected << endl;
-    report(what, mag(value - expected), tol);
-}
-
-void checkBool(const std::string& what, const bool value)
-{
-    report(what, value ? 0 : 1, 0.5);
-}
+using namespace testChecks;
 
 dictionary dictOf(const std::string& s)
 {
@@ -159,12 +116,12 @@ int main(int argc, char *argv[])
         const scalar W = 5*twoPi/60;
 
         checkVector("axis normalised", frame.axis(), vector(0, 0, 1), 1e-15);
-        checkBool("not static", !frame.isStatic());
-        checkBool("constant rate", !frame.rateVaries());
-        checkScalar("Omega (rad/s)", frame.Omega(7.3), W, 1e-15);
-        checkScalar("dOmega/dt", frame.dOmegadt(7.3), 0, 0);
-        checkScalar("theta(3 s) = pi/2", frame.theta(3), pi/2, 1e-14);
-        checkScalar("revolutions(12 s) = 1", frame.revolutions(12), 1, 1e-14);
+        checkTrue("not static", !frame.isStatic());
+        checkTrue("constant rate", !frame.rateVaries());
+        checkAbs("Omega (rad/s)", frame.Omega(7.3), W, 1e-15);
+        checkAbs("dOmega/dt", frame.dOmegadt(7.3), 0, 0);
+        checkAbs("theta(3 s) = pi/2", frame.theta(3), pi/2, 1e-14);
+        checkAbs("revolutions(12 s) = 1", frame.revolutions(12), 1, 1e-14);
 
         // Quarter turn: the drum turned by +90 deg, so lab 'down' is seen
         // turned by -90 deg, along -x
@@ -208,8 +165,8 @@ int main(int argc, char *argv[])
         checkVector("R(2pi/3) & x = y", R & vector(1, 0, 0), vector(0, 1, 0), 1e-12);
         checkVector("R(2pi/3) & y = z", R & vector(0, 1, 0), vector(0, 0, 1), 1e-12);
         checkVector("R(2pi/3) & z = x", R & vector(0, 0, 1), vector(1, 0, 0), 1e-12);
-        report("R orthogonal: |R R^T - I|", mag((R & R.T()) - tensor::I), 1e-14);
-        checkScalar("det R", det(R), 1, 1e-14);
+        checkError("R orthogonal: |R R^T - I|", mag((R & R.T()) - tensor::I), 1e-14);
+        checkAbs("det R", det(R), 1, 1e-14);
         checkVector
         (
             "R(theta) & axis = axis",
@@ -234,14 +191,14 @@ int main(int argc, char *argv[])
                 " omega table ((0 0) (2 1) (100 1));"
             )
         );
-        checkBool("not static", !frame.isStatic());
-        checkBool("rate varies", frame.rateVaries());
-        checkScalar("Omega(1)", frame.Omega(1), 0.5, 1e-15);
-        checkScalar("dOmega/dt(1) = 0.5", frame.dOmegadt(1), 0.5, 1e-6);
-        checkScalar("dOmega/dt(5) = 0", frame.dOmegadt(5), 0, 1e-9);
-        checkScalar("theta(2) = 1 (integral of t/2)", frame.theta(2), 1, 1e-12);
-        checkScalar("theta(3) = 2", frame.theta(3), 2, 1e-12);
-        checkScalar
+        checkTrue("not static", !frame.isStatic());
+        checkTrue("rate varies", frame.rateVaries());
+        checkAbs("Omega(1)", frame.Omega(1), 0.5, 1e-15);
+        checkAbs("dOmega/dt(1) = 0.5", frame.dOmegadt(1), 0.5, 1e-6);
+        checkAbs("dOmega/dt(5) = 0", frame.dOmegadt(5), 0, 1e-9);
+        checkAbs("theta(2) = 1 (integral of t/2)", frame.theta(2), 1, 1e-12);
+        checkAbs("theta(3) = 2", frame.theta(3), 2, 1e-12);
+        checkAbs
         (
             "theta(150) = 99 + 50 (beyond the table, rate clamped)",
             frame.theta(150), 149, 1e-10
@@ -264,9 +221,9 @@ int main(int argc, char *argv[])
                 " omega table ((1 0) (3 2));"
             )
         );
-        checkScalar("theta(0.5) = 0 (before the table)", frame.theta(0.5), 0, 1e-15);
-        checkScalar("theta(2) = 0.5", frame.theta(2), 0.5, 1e-12);
-        checkScalar("theta(4) = 2 + 2 (after the table)", frame.theta(4), 4, 1e-12);
+        checkAbs("theta(0.5) = 0 (before the table)", frame.theta(0.5), 0, 1e-15);
+        checkAbs("theta(2) = 0.5", frame.theta(2), 0.5, 1e-12);
+        checkAbs("theta(4) = 2 + 2 (after the table)", frame.theta(4), 4, 1e-12);
     }
 
     // --- Spin-up in rpm: rpm(t) = 60 + 30 t
@@ -281,9 +238,9 @@ int main(int argc, char *argv[])
             )
         );
         const scalar t = 0.8;
-        checkScalar("Omega(0.8) = 2 pi + pi t", frame.Omega(t), twoPi + pi*t, 1e-13);
-        checkScalar("dOmega/dt = pi", frame.dOmegadt(t), pi, 1e-6);
-        checkScalar
+        checkAbs("Omega(0.8) = 2 pi + pi t", frame.Omega(t), twoPi + pi*t, 1e-13);
+        checkAbs("dOmega/dt = pi", frame.dOmegadt(t), pi, 1e-6);
+        checkAbs
         (
             "theta(0.8) = 2 pi t + pi t^2/2",
             frame.theta(t), twoPi*t + pi*t*t/2, 1e-12
@@ -295,9 +252,9 @@ int main(int argc, char *argv[])
         Info<< nl << "Frames at rest: omega 0; rpm zero" << endl;
         const rotatingFrame f0(dictOf("origin (0 0 0); axis (0 1 0); omega 0;"));
         const rotatingFrame fz(dictOf("origin (0 0 0); axis (0 1 0); rpm zero;"));
-        checkBool("omega 0: static", f0.isStatic());
-        checkBool("rpm zero: static", fz.isStatic());
-        checkScalar("omega 0: theta", f0.theta(10), 0, 0);
+        checkTrue("omega 0: static", f0.isStatic());
+        checkTrue("rpm zero: static", fz.isStatic());
+        checkAbs("omega 0: theta", f0.theta(10), 0, 0);
         checkVector("omega 0: g = g_lab", f0.g(10, gLab), gLab, 0);
     }
 
@@ -350,19 +307,19 @@ int main(int argc, char *argv[])
             }
             Info<< "    max |U_lab| = " << gMax(mag(tUlab().primitiveField())())
                 << endl;
-            report
+            checkError
             (
                 "U_lab of U = 0 equals w x r_lab on every cell",
                 maxDiff(tUlab().primitiveField(), expected), 1e-10
             );
-            checkBool("U_lab is named U_lab", tUlab().name() == "U_lab");
+            checkTrue("U_lab is named U_lab", tUlab().name() == "U_lab");
 
             vectorField xFrame(C.size());
             forAll(C, i)
             {
                 xFrame[i] = frame.labPosition(C[i], t);
             }
-            report("x_lab of the cell centres", maxDiff(xFrame, xLab), 1e-14);
+            checkError("x_lab of the cell centres", maxDiff(xFrame, xLab), 1e-14);
         }
 
         // Coriolis force of a uniform U
@@ -373,7 +330,7 @@ int main(int argc, char *argv[])
             const vector expected = -2*rho0*(w ^ U0);
             Info<< "    Coriolis of " << U0 << " = " << tF()[0]
                 << ", expected " << expected << endl;
-            report
+            checkError
             (
                 "Coriolis force -2 rho w x U",
                 maxDiff(tF().primitiveField(), vectorField(C.size(), expected)),
@@ -381,7 +338,7 @@ int main(int argc, char *argv[])
             );
             // For a constant rate the explicit sources are the Coriolis force
             const tmp<volVectorField> tS = frame.fictitiousForce(rho, U, t);
-            report
+            checkError
             (
                 "fictitious force (constant rate) = Coriolis",
                 maxDiff(tS().primitiveField(), tF().primitiveField()), 0
@@ -402,14 +359,14 @@ int main(int argc, char *argv[])
                     minOutward = min(minOutward, tF()[i] & rPerp);
                 }
             }
-            report
+            checkError
             (
                 "centrifugal force = rho Omega^2 r_perp",
                 maxDiff(tF().primitiveField(), expected)/(rho0*W*W), 1e-12
             );
             Info<< "    min over cells of f_cf . r_perp = " << minOutward
                 << endl;
-            checkBool
+            checkTrue
             (
                 "centrifugal force points away from the axis",
                 minOutward > 0
@@ -418,14 +375,14 @@ int main(int argc, char *argv[])
 
         // Euler force of the ramp (dOmega/dt = 2 rad/s2 at t = 0.3)
         {
-            checkScalar("ramp dOmega/dt(0.3)", ramp.dOmegadt(t), 2, 1e-6);
+            checkAbs("ramp dOmega/dt(0.3)", ramp.dOmegadt(t), 2, 1e-6);
             const tmp<volVectorField> tF = ramp.EulerForce(rho, t);
             vectorField expected(C.size());
             forAll(C, i)
             {
                 expected[i] = -rho0*(vector(0, 0, 2) ^ C[i]);
             }
-            report
+            checkError
             (
                 "Euler force -rho (dw/dt) x r",
                 maxDiff(tF().primitiveField(), expected)/rho0, 1e-6
@@ -434,7 +391,7 @@ int main(int argc, char *argv[])
             U == dimensionedVector("U", dimVelocity, vector(0.3, -0.2, 0.1));
             const tmp<volVectorField> tS = ramp.fictitiousForce(rho, U, t);
             const tmp<volVectorField> tC = ramp.CoriolisForce(rho, U, t);
-            report
+            checkError
             (
                 "fictitious force (ramp) = Coriolis + Euler",
                 maxDiff
@@ -460,7 +417,7 @@ int main(int argc, char *argv[])
                     (gt & C[i])
                   + 0.5*W*W*(sqr(C[i].x()) + sqr(C[i].y()));
             }
-            report("gh on the cells", maxDiff(gh.primitiveField(), expected), 1e-12);
+            checkError("gh on the cells", maxDiff(gh.primitiveField(), expected), 1e-12);
 
             const vectorField& Cf = mesh.Cf().primitiveField();
             scalarField expectedf(Cf.size());
@@ -470,7 +427,7 @@ int main(int argc, char *argv[])
                     (gt & Cf[i])
                   + 0.5*W*W*(sqr(Cf[i].x()) + sqr(Cf[i].y()));
             }
-            report
+            checkError
             (
                 "ghf on the internal faces",
                 maxDiff(ghf.primitiveField(), expectedf), 1e-12
@@ -482,7 +439,7 @@ int main(int argc, char *argv[])
             gh2 *= scalar(0);
             ghf2 *= scalar(0);
             frame.calcGh(t, gt, gh2, ghf2);
-            report
+            checkError
             (
                 "calcGh = gh, ghf",
                 maxDiff(gh2.primitiveField(), gh.primitiveField())
@@ -519,7 +476,7 @@ int main(int argc, char *argv[])
                 }
             }
             Info<< "    " << nInterior << " interior cells" << endl;
-            report
+            checkError
             (
                 "rho grad(gh) = rho g(t) + centrifugal force (interior)",
                 err/(rho0*mag(gLab)), 1e-9
@@ -529,21 +486,11 @@ int main(int argc, char *argv[])
         // No cyclic patches on this mesh
         const cyclicGravitySplit split(mesh);
         split.writeInfo(Info);
-        checkBool("cyclicGravitySplit inactive without cyclics", !split.active());
+        checkTrue("cyclicGravitySplit inactive without cyclics", !split.active());
         checkVector("gPar = 0", split.parallel(gLab), Zero, 0);
     }
 
-    Info<< nl << (nChecks - nFailed) << " of " << nChecks
-        << " checks passed" << nl << endl;
-
-    if (nFailed)
-    {
-        Info<< "FAILED: " << nFailed << " checks" << endl;
-        return 1;
-    }
-
-    Info<< "End" << endl;
-    return 0;
+    return summary("Test-rotatingFrame");
 }
 
 
