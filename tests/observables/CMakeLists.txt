@@ -1,5 +1,6 @@
 # drumObservables function object (src/drumFunctionObjects)
 rgif_test(observables.windowStatistics windowStatistics.sh TIMEOUT 300 LABELS observables unit quick)
+rgif_test(observables.lineFit lineFit.sh TIMEOUT 300 LABELS observables unit quick)
 rgif_test(observables.synthetic synthetic.sh TIMEOUT 300 LABELS observables quick)
 rgif_test(observables.sharpSurface sharpSurface.sh TIMEOUT 300 LABELS observables quick)
 rgif_test(observables.badInput badInput.sh TIMEOUT 300 LABELS observables quick)

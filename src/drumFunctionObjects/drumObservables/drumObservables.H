@@ -226,6 +226,10 @@ Usage
 
 SourceFiles
     drumObservables.C
+    drumObservablesGeometry.C
+    drumObservablesSurface.C
+    drumObservablesSampling.C
+    drumObservablesIO.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -423,7 +427,12 @@ private:
         //  warning) if the fields are neither registered nor readable
         bool calcSurface(const scalar t);
 
-        //- Fit, normal line, h and u_mid of every layer at time t
+        //- Line fit (theta, P_s, n, t) of every layer's surface points
+        //  at time t (class lineFit)
+        void fitLayers(const scalar t);
+
+        //- Fit (fitLayers), normal line, h and u_mid of every layer at
+        //  time t
         void calcLayers(const scalar t);
 
         //- Seed the history (for the averages) with the rows before the
