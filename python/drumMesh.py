@@ -9,8 +9,6 @@ GPL-3.0-or-later.
   singularly), extruded along z (the drum axis): 2D (one cell, empty
   front and back), half width (symmetry plane z = 0, end wall z = W/2) or
   full width (end walls at z = -W/2 and W/2).
-- read_poly_mesh(case): points, faces, owner, neighbour of an ASCII
-  constant/polyMesh.
 - fill_fraction_field(...): the exact volume fraction of every cell below
   the flat surface y = y_fill, with y_fill chosen so that
   sum(alpha V) / sum(V) equals the requested fill (bisection). The volume
@@ -25,7 +23,6 @@ GPL-3.0-or-later.
   the snappyHexMesh variant (makeDrumCase --mesh snappy).
 """
 import math
-import os
 import re
 
 import numpy as np
@@ -279,61 +276,6 @@ def topo_set_dict(R, W, header=""):
             "        p1      (0 0 %s);\n        p2      (0 0 %s);\n"
             "        radius  %s;\n    }\n);\n"
             % (_fmt(-W), _fmt(W), _fmt(R)))
-
-
-# ---------------------------------------------------------------------------
-# polyMesh reader (ASCII)
-# ---------------------------------------------------------------------------
-
-def _strip_header(text):
-    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
-    text = re.sub(r"//[^\n]*", "", text)
-    m = re.search(r"FoamFile\s*\{.*?\}", text, flags=re.S)
-    if m:
-        text = text[m.end():]
-    return text
-
-
-def _read_list_body(path):
-    with open(path) as f:
-        text = _strip_header(f.read())
-    if "binary" in text[:200]:
-        raise ValueError("%s: binary format is not supported" % path)
-    m = re.search(r"(\d+)\s*\(", text)
-    if not m:
-        raise ValueError("%s: no list found" % path)
-    return int(m.group(1)), text[m.end():]
-
-
-def read_points(path):
-    n, body = _read_list_body(path)
-    nums = re.findall(r"[-+0-9.eE]+", body[: body.rindex(")")])
-    pts = np.array(nums[: 3 * n], dtype=float).reshape(n, 3)
-    return pts
-
-
-def read_faces(path):
-    n, body = _read_list_body(path)
-    faces = [list(map(int, f.split()))
-             for f in re.findall(r"\d+\(([^()]*)\)", body)]
-    if len(faces) != n:
-        raise ValueError("%s: expected %d faces, read %d" % (path, n, len(faces)))
-    return faces
-
-
-def read_labels(path):
-    n, body = _read_list_body(path)
-    nums = re.findall(r"-?\d+", body[: body.rindex(")")])
-    return np.array(nums[:n], dtype=int)
-
-
-def read_poly_mesh(case):
-    d = os.path.join(case, "constant", "polyMesh")
-    points = read_points(os.path.join(d, "points"))
-    faces = read_faces(os.path.join(d, "faces"))
-    owner = read_labels(os.path.join(d, "owner"))
-    neighbour = read_labels(os.path.join(d, "neighbour"))
-    return points, faces, owner, neighbour
 
 
 # ---------------------------------------------------------------------------

@@ -6,7 +6,7 @@ This file is part of rotatingGranularInterFoam, an add-on to OpenFOAM;
 GPL-3.0-or-later.
 
 Reads, at one written time of the case (default the last):
-    constant/polyMesh                 ASCII mesh (drumMesh.read_poly_mesh);
+    constant/polyMesh                 ASCII mesh (foamFields.read_poly_mesh);
                                       the cell centres are computed from it
     <time>/alpha.grains, <time>/U_lab the grains' fraction and the lab-frame
                                       velocity (rotatingGranularInterFoam
@@ -224,7 +224,7 @@ class DrumMesh:
         if not os.path.isfile(os.path.join(mesh_dir, "faces")):
             raise SectionError("no mesh in %s" % mesh_dir)
         try:
-            points, faces, owner, neighbour = drumMesh.read_poly_mesh(case)
+            points, faces, owner, neighbour = foamFields.read_poly_mesh(case)
         except ValueError as e:
             raise SectionError("cannot read %s: %s" % (mesh_dir, e))
         tri = drumMesh.FaceTriangles(points, faces, owner, neighbour)

@@ -1,9 +1,18 @@
-"""Read OpenFOAM ASCII field files (uniform or nonuniform internalField).
+"""Read OpenFOAM ASCII files: fields (uniform or nonuniform internalField)
+and the polyMesh.
+
+This file is part of rotatingGranularInterFoam, an add-on to OpenFOAM;
+GPL-3.0-or-later.
 
 A small reader for the tests and post-processing scripts: it handles the
 scalar and vector lists OpenFOAM writes in ASCII format, which is what the
 project's cases use.
+
+- read_internal_field(path, n_cells): the internalField as a numpy array;
+- read_poly_mesh(case): points, faces, owner, neighbour of an ASCII
+  constant/polyMesh.
 """
+import os
 import re
 import numpy as np
 
@@ -53,3 +62,56 @@ def read_internal_field(path, n_cells=None):
     return values
 
 
+# ---------------------------------------------------------------------------
+# polyMesh (ASCII)
+# ---------------------------------------------------------------------------
+
+def _strip_header(text):
+    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+    text = re.sub(r"//[^\n]*", "", text)
+    m = re.search(r"FoamFile\s*\{.*?\}", text, flags=re.S)
+    if m:
+        text = text[m.end():]
+    return text
+
+
+def _read_list_body(path):
+    with open(path) as f:
+        text = _strip_header(f.read())
+    if "binary" in text[:200]:
+        raise ValueError("%s: binary format is not supported" % path)
+    m = re.search(r"(\d+)\s*\(", text)
+    if not m:
+        raise ValueError("%s: no list found" % path)
+    return int(m.group(1)), text[m.end():]
+
+
+def read_points(path):
+    n, body = _read_list_body(path)
+    nums = re.findall(r"[-+0-9.eE]+", body[: body.rindex(")")])
+    pts = np.array(nums[: 3 * n], dtype=float).reshape(n, 3)
+    return pts
+
+
+def read_faces(path):
+    n, body = _read_list_body(path)
+    faces = [list(map(int, f.split()))
+             for f in re.findall(r"\d+\(([^()]*)\)", body)]
+    if len(faces) != n:
+        raise ValueError("%s: expected %d faces, read %d" % (path, n, len(faces)))
+    return faces
+
+
+def read_labels(path):
+    n, body = _read_list_body(path)
+    nums = re.findall(r"-?\d+", body[: body.rindex(")")])
+    return np.array(nums[:n], dtype=int)
+
+
+def read_poly_mesh(case):
+    d = os.path.join(case, "constant", "polyMesh")
+    points = read_points(os.path.join(d, "points"))
+    faces = read_faces(os.path.join(d, "faces"))
+    owner = read_labels(os.path.join(d, "owner"))
+    neighbour = read_labels(os.path.join(d, "neighbour"))
+    return points, faces, owner, neighbour
