@@ -1,4 +1,4 @@
-"""Exact steady flow of a mu(I) layer down an inclined plane (DESIGN.md
+"""Exact steady flow of a mu(I) layer down an inclined plane (doc/theory.md
 section 7) and the comparison of a computed profile with it.
 
     p(y) = rho g cos(theta) (H - y)

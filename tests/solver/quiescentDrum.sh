@@ -10,7 +10,7 @@
 # number for its dual (20 across); the test asserts that no cell is cut.
 # Controls, or the check would prove nothing: OpenFOAM's standard
 # reconstruction (filled O-grid; blows up from round-off within ~60 steps,
-# DESIGN.md section 8) and the corrected snGrad(rho) (half-filled O-grid;
+# doc/theory.md section 8) and the corrected snGrad(rho) (half-filled O-grid;
 # ~0.25 m/s) must not stay at rest.
 . "$RGIF_TESTS/testFunctions"
 

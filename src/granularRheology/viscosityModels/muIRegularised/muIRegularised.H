@@ -35,10 +35,11 @@ Description
     lambda_p/2 (for p < 0 it is evaluated as lambda_p^2/(2 (sqrt(p^2 +
     lambda_p^2) - p)), free of cancellation).
 
-    Note: DESIGN.md (section 2) writes p_reg = p + sqrt(p^2 + lambda_p^2),
-    which tends to 2p for p >> lambda_p and would double the granular
-    stress (the Bagnold inclined-plane solution would be missed by a factor
-    2); this class uses the form with 1/2, which tends to p.
+    Note: the form without the 1/2, p_reg = p + sqrt(p^2 + lambda_p^2),
+    tends to 2p for p >> lambda_p and would double the granular stress
+    (the Bagnold inclined-plane solution would be missed by a factor 2);
+    this class uses the form with 1/2, which tends to p (doc/theory.md
+    section 2).
 
     Unlike the thesis' capped model (muI) the stress |tau| = eta gammaDot
     stays below mu(I) p_reg for every gammaDot, so a layer that is loaded
