@@ -61,6 +61,14 @@ grep -q "growth: not reproduced (falls by" doc.md \
     || { cat doc.md; fail "the falling h_centre/h_wall was not found not reproduced"; }
 echo "ok: exponent 0.25 and a falling ratio not reproduced"
 
+# h_centre below h_wall beyond the error bars: not reproduced, whatever the
+# growth
+makeTable below 0.37 0.90 0.95 2.5 5 10 15
+runLogged log.below drumValidation --report-only --work below --doc doc.md --plots plots
+grep -q "above 1: not reproduced; growth: reproduced" doc.md \
+    || { grep -F "h_centre > h_wall" doc.md; fail "h_centre/h_wall 0.90-0.95 was not found not reproduced"; }
+echo "ok: h_centre/h_wall below 1 not reproduced"
+
 makeTable two 0.37 1.05 1.20 5 10
 runLogged log.two drumValidation --report-only --work two --doc doc.md --plots plots
 grep -q "not decided (fewer than 3 rates)" doc.md \
