@@ -11,7 +11,8 @@
 # revolution, 1.0-1.2 s), the histories sampled at the serial times:
 #   mid-surface velocity: the summary means of u_mid_centre within 2%,
 #   dynamic angle: the window means, and the median over the window of
-#     |theta_centre parallel - serial|, within 0.3 deg (measured: 1e-6 deg
+#     |theta_centre parallel - serial| (the samples with a value; both runs
+#     must have the same number without one), within 0.3 deg (measured: 1e-6 deg
 #     and 5e-7 deg, u_mid 1e-7: the runs agree to the solver tolerance;
 #     before drumObservables counted the crossings on processor faces, the
 #     parallel angle was off by up to 2 deg);
@@ -28,8 +29,15 @@ WINDOW=0.05
 
 # MAKE_OPTIONS: further makeDrumCase options (the coulombFriction variant,
 # tests/boundaryConditions/coulombParallel.sh)
+# The step of the measurements above (maxDeltaT 1e-3 s, maxCo 0.5): the
+# window lies past the first avalanche's peak at that step; under the
+# default 4e-3 s cap the avalanche comes later (its onset is first order in
+# the step), the window falls into it and the Coulomb variant's
+# parallel-serial difference grew from 0.05 to 0.18 deg. The default step
+# in parallel is covered by reliability.parallelRoundTrip.
 runLogged log.makeDrumCase makeDrumCase --rpm $RPM --n-across $NACROSS \
     --end-time $ENDTIME --write-interval $ENDTIME --average-window $WINDOW \
+    --max-co 0.5 --max-delta-t 1e-3 \
     --observe-interval 2 --n-procs 2 ${MAKE_OPTIONS:-} serial
 grep "mesh:" log.makeDrumCase
 # Every p_rgh solve to the absolute tolerance (the template's relTol 0.01
@@ -70,9 +78,17 @@ for c in ("serial", "parallel"):
 t0, t1 = ss["windowStart"], ss["windowEnd"]
 m = (hs["time"] >= t0 - 1e-9) & (hs["time"] <= t1 + 1e-9)
 print("window %.6g %.6g samples %d" % (t0, t1, m.sum()))
+mp = (hp["time"] >= t0 - 1e-9) & (hp["time"] <= t1 + 1e-9)
 for key in ("theta_centre", "u_mid_centre"):
     print("mean_%s %.8g %.8g" % (key, ss[key]["mean"], sp[key]["mean"]))
-    d = np.interp(hs["time"][m], hp["time"], hp[key]) - hs[key][m]
+    # samples without a value (no fitted surface, no crossing of the normal
+    # line) must be the same in both runs; the others are compared, the
+    # parallel history interpolated from its own valid samples
+    ns, npar = (~np.isfinite(hs[key][m])).sum(), (~np.isfinite(hp[key][mp])).sum()
+    print("nan_samples_%s %d %d" % (key, ns, npar))
+    fp = np.isfinite(hp[key])
+    fs = m & np.isfinite(hs[key])
+    d = np.interp(hs["time"][fs], hp["time"][fp], hp[key][fp]) - hs[key][fs]
     print("median_abs_diff_%s %.6g" % (key, np.median(np.abs(d))))
     print("max_abs_diff_%s %.6g" % (key, np.abs(d).max()))
 PY
@@ -86,6 +102,12 @@ checkRange "serial |u_mid_centre| (m/s, a flowing bed)" \
     "$(awk -v u="$u_s" 'BEGIN { print (u < 0 ? -u : u) }')" 0.01 10
 checkLess "window mean u_mid_centre parallel / serial - 1" \
     "$(awk -v a="$u_p" -v b="$u_s" 'BEGIN { print a / b - 1 }')" 0.02
+for key in theta_centre u_mid_centre
+do
+    [ "$(get nan_samples_$key 2)" = "$(get nan_samples_$key 3)" ] \
+        || fail "$key: samples without a value, serial $(get nan_samples_$key 2), parallel $(get nan_samples_$key 3)"
+    echo "ok: $key: the same number of samples without a value ($(get nan_samples_$key 2))"
+done
 checkLess "window median |theta_centre parallel - serial| (deg)" \
     "$(get median_abs_diff_theta_centre)" 0.3
 checkLess "window mean theta_centre parallel - serial (deg)" \
