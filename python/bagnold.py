@@ -255,8 +255,7 @@ def write_case(source, case, n_layer, controls=(), coeffs=()):
         model = foamCase.entry(case, tp, f"{phase}/transportModel")
         sets += [(tp, f"{phase}/{model}Coeffs/{k}", v) for k, v in coeffs]
     for path, key, value in sets:
-        subprocess.run(["foamDictionary", "-entry", key, "-set", str(value),
-                        os.path.join(case, path)], check=True, capture_output=True)
+        foamCase.set_entry(os.path.join(case, path), key, value)
 
 
 def run_app(case, *cmd):

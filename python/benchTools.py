@@ -18,6 +18,8 @@ import re
 import subprocess
 import sys
 
+import foamCase
+
 PROJECT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 
 # the drum's observables of drumObservables' history (lab frame)
@@ -79,8 +81,10 @@ def run_logged(prog, cmd, cwd, log, check=True):
 def foam_set(prog, case, path, key, value):
     """Set the entry key of the dictionary path (relative to the case or
     absolute) with foamDictionary -set."""
-    run_logged(prog, ["foamDictionary", "-entry", key, "-set", str(value),
-                      path], case, "log.foamDictionary")
+    try:
+        foamCase.set_entry(os.path.join(case, path), key, value)
+    except RuntimeError as e:
+        fail(prog, str(e))
 
 
 def make_drum_case(prog, cmd):

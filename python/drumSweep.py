@@ -30,6 +30,7 @@ import time
 import numpy as np
 
 import drumObservables as dob
+import foamCase
 
 G = 9.81
 QUANTITIES = ("theta", "h", "u_mid")
@@ -331,11 +332,6 @@ def _dict_value(path, entry):
     return r.stdout.strip() if r.returncode == 0 else None
 
 
-def _set_entry(path, entry, value):
-    subprocess.run(["foamDictionary", "-entry", entry, "-set", value, path],
-                   check=True, stdout=subprocess.DEVNULL)
-
-
 def extend_until_steady(case, max_revolutions, nprocs=1, log=print):
     """Run a finished case on, one revolution at a time (restarts from
     its latest time; drumObservables joins the histories), until its
@@ -379,8 +375,8 @@ def extend_until_steady(case, max_revolutions, nprocs=1, log=print):
                 "be run on by a write interval within %.3g revolutions"
                 % (rev, max_revolutions))
             return k
-        _set_entry(ctrl, "endTime", "%.12g" % new_end)
-        _set_entry(ctrl, "startFrom", "latestTime")
+        foamCase.set_entry(ctrl, "endTime", "%.12g" % new_end)
+        foamCase.set_entry(ctrl, "startFrom", "latestTime")
         app = _dict_value(ctrl, "application")
         k += 1
         log("  not steady after %.3g revolutions: run on to %.3g "

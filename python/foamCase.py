@@ -1,5 +1,6 @@
-"""Read a case's dictionaries through foamDictionary, so the values are the
-ones OpenFOAM itself sees (#include, #eval and $variables expanded)."""
+"""Read (and set) a case's dictionary entries through foamDictionary, so the
+values are the ones OpenFOAM itself sees (#include, #eval and $variables
+expanded)."""
 import os
 import re
 import subprocess
@@ -15,6 +16,18 @@ def entry(case, dict_path, key):
     if out.returncode != 0:
         raise KeyError(f"{path}: cannot read entry '{key}':\n{out.stderr.strip()[-400:]}")
     return out.stdout.strip()
+
+
+def set_entry(path, key, value):
+    """Set `key` (slash-separated for sub-dictionaries) of the dictionary
+    file `path` to `value` with foamDictionary -set; RuntimeError with
+    foamDictionary's message if it fails."""
+    out = subprocess.run(
+        ["foamDictionary", "-entry", key, "-set", str(value), path],
+        capture_output=True, text=True)
+    if out.returncode != 0:
+        raise RuntimeError(f"{path}: cannot set entry '{key}' to '{value}':\n"
+                           f"{out.stderr.strip()[-400:]}")
 
 
 def scalar(case, dict_path, key):
