@@ -192,6 +192,159 @@ Foam::scalar Foam::granularInput::getScalarOrDefault
 }
 
 
+bool Foam::granularInput::interval::contains(const scalar v) const
+{
+    const bool aboveLow = lowOpen ? (v > low) : (v >= low);
+    const bool belowHigh = highOpen ? (v < high) : (v <= high);
+    return aboveLow && belowHigh;
+}
+
+
+Foam::string Foam::granularInput::interval::str(const word& key) const
+{
+    OStringStream os;
+    if (low > -inf)
+    {
+        os << low << (lowOpen ? " < " : " <= ");
+    }
+    os << key.c_str();
+    if (high < inf)
+    {
+        os << (highOpen ? " < " : " <= ") << high;
+    }
+    return os.str();
+}
+
+
+Foam::scalar Foam::granularInput::getScalarInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    const interval& allowed,
+    const string& what
+)
+{
+    const scalar value = getScalar(dict, key, dims, what);
+    if (!allowed.contains(value))
+    {
+        rangeError(dict, key, value, allowed.str(key) + " (" + what + ")");
+    }
+    return value;
+}
+
+
+Foam::scalar Foam::granularInput::getScalarInRangeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    const scalar deflt,
+    const interval& allowed,
+    const string& what
+)
+{
+    if (!findPrimitive(dict, key, what))
+    {
+        return deflt;
+    }
+    return getScalarInRange(dict, key, dims, allowed, what);
+}
+
+
+Foam::label Foam::granularInput::getLabelInRangeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label low,
+    const label high,
+    const string& what
+)
+{
+    const entry* eptr = findPrimitive(dict, key, what);
+    if (!eptr)
+    {
+        return deflt;
+    }
+
+    OStringStream range;
+    range<< "an integer, " << low << " <= " << key.c_str();
+    if (high < labelMax)
+    {
+        range<< " <= " << high;
+    }
+    range<< " (" << what.c_str() << ")";
+
+    const ITstream& is = eptr->stream();
+    if (is.size() != 1 || !is[0].isLabel())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " is not an integer (found: " << tokensString(is).c_str()
+            << ")." << nl << "Allowed: " << range.str().c_str() << nl
+            << exit(FatalIOError);
+    }
+
+    const label value = is[0].labelToken();
+    if (value < low || value > high)
+    {
+        rangeError(dict, key, value, range.str());
+    }
+    return value;
+}
+
+
+Foam::vector Foam::granularInput::getVector
+(
+    const dictionary& dict,
+    const word& key,
+    const string& what
+)
+{
+    const entry* eptr = findPrimitive(dict, key, what);
+    if (!eptr)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Missing entry '" << key << "' in dictionary " << dict.name()
+            << nl << "Expected " << what.c_str() << ", a vector (x y z)" << nl
+            << exit(FatalIOError);
+    }
+
+    const ITstream& is = eptr->stream();
+    ITstream vecIs(is);
+    vecIs.rewind();
+    vector value(Zero);
+    bool good = true;
+    const bool throwing = FatalIOError.throwExceptions();
+    try
+    {
+        vecIs >> value;
+        good = !vecIs.bad() && !vecIs.nRemainingTokens();
+    }
+    catch (const Foam::IOerror&)
+    {
+        good = false;
+    }
+    FatalIOError.throwExceptions(throwing);
+    for (direction d = 0; good && d < vector::nComponents; ++d)
+    {
+        good = std::isfinite(value[d]);
+    }
+
+    if (!good)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " is not a vector of finite numbers (found: "
+            << tokensString(is).c_str() << ")." << nl
+            << "Expected " << what.c_str() << ", a vector (x y z)" << nl
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
 Foam::word Foam::granularInput::getWordOrDefault
 (
     const dictionary& dict,
