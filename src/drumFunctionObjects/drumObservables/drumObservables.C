@@ -34,6 +34,7 @@ Description
 #include "interpolation.H"
 #include "OFstream.H"
 #include "Switch.H"
+#include "granularInput.H"
 
 using namespace Foam::functionObjects::drumObservablesTools;
 
@@ -60,81 +61,63 @@ Foam::functionObjects::drumObservables::columnNames[nColumns] =
 };
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
-Foam::scalar Foam::functionObjects::drumObservables::readRanged
+namespace
+{
+
+//- Read the optional switch entry key (yes/no, true/false, on/off, 1/0),
+//  deflt if it is absent; anything else is a FatalIOError naming the key
+//  (granularInput has no switch getter)
+bool getSwitchOrDefault
 (
-    const dictionary& dict,
-    const word& key,
-    const scalar deflt,
-    const scalar low,
-    const bool lowOpen,
-    const scalar high,
-    const bool highOpen,
-    const char* meaning
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const bool deflt,
+    const char* what
 )
 {
-    const scalar v = dict.lookupOrDefault<scalar>(key, deflt);
-    const bool okLow = lowOpen ? (v > low) : (v >= low);
-    const bool okHigh = highOpen ? (v < high) : (v <= high);
-    if (!okLow || !okHigh || !std::isfinite(v))
+    using namespace Foam;
+
+    const entry* eptr = dict.findEntry(key, keyType::LITERAL);
+    if (!eptr)
     {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' = " << v << " in dictionary "
-            << dict.name() << " is out of range: " << meaning
-            << ", allowed " << low << (lowOpen ? " < " : " <= ") << key
-            << (highOpen ? " < " : " <= ") << high << nl
-            << exit(FatalIOError);
+        return deflt;
     }
-    return v;
-}
-
-
-Foam::label Foam::functionObjects::drumObservables::readLabelRanged
-(
-    const dictionary& dict,
-    const word& key,
-    const label deflt,
-    const label low,
-    const label high,
-    const char* meaning
-)
-{
-    const scalar v = readRanged(dict, key, deflt, low, false, high, false, meaning);
-    if (v != std::round(v))
+    bool value = deflt;
+    bool ok = false;
+    if (!eptr->isDict())
+    {
+        ITstream& is = eptr->stream();
+        const token tok(is);
+        if (tok.isWord())
+        {
+            const Switch sw(tok.wordToken(), true);
+            ok = sw.valid();
+            value = sw;
+        }
+        else if
+        (
+            tok.isLabel()
+         && (tok.labelToken() == 0 || tok.labelToken() == 1)
+        )
+        {
+            ok = true;
+            value = tok.labelToken();
+        }
+        ok = ok && !is.nRemainingTokens();
+    }
+    if (!ok)
     {
         FatalIOErrorInFunction(dict)
             << "Entry '" << key << "' in dictionary " << dict.name()
-            << " must be an integer, allowed " << low << " <= " << key
-            << " <= " << high << Foam::nl << exit(FatalIOError);
+            << " is not a switch (" << what << "): allowed yes/no, "
+            << "true/false, on/off" << nl << exit(FatalIOError);
     }
-    return label(v);
+    return value;
 }
 
-
-Foam::scalar Foam::functionObjects::drumObservables::readOptionalPositive
-(
-    const dictionary& dict,
-    const word& key,
-    const char* meaning
-)
-{
-    if (!dict.found(key, keyType::LITERAL))
-    {
-        return -1;
-    }
-    const scalar v = dict.get<scalar>(key, keyType::LITERAL);
-    if (!(v > 0) || !std::isfinite(v))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' = " << v << " in dictionary "
-            << dict.name() << " is out of range: " << meaning
-            << ", allowed " << key << " > 0" << nl
-            << exit(FatalIOError);
-    }
-    return v;
-}
-
+} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -196,74 +179,79 @@ bool Foam::functionObjects::drumObservables::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 
-    alphaName_ = dict.lookupOrDefault<word>("alpha", "alpha.grains");
-    UName_ = dict.lookupOrDefault<word>("U", "U");
-    IName_ = dict.lookupOrDefault<word>("inertialNumber", "I");
+    using namespace granularInput;
 
-    isoValue_ = readRanged
+    alphaName_ = getWordOrDefault
     (
-        dict, "isoValue", 0.5, 0, true, 1, true,
+        dict, "alpha", "alpha.grains", "name of the volume fraction field"
+    );
+    UName_ = getWordOrDefault
+    (
+        dict, "U", "U", "name of the drum-frame velocity field"
+    );
+    IName_ = getWordOrDefault
+    (
+        dict, "inertialNumber", "I", "name of the inertial number field"
+    );
+
+    isoValue_ = getScalarInRangeOrDefault
+    (
+        dict, "isoValue", dimless, 0.5, interval::open(0, 1),
         "alpha of the free surface"
     );
-    alphaBed_ = readRanged
+
+    // The default is checked too: it must lie above the isoValue given
+    const interval bedRange(interval::gtLe(isoValue_, 1));
+    alphaBed_ = getScalarInRangeOrDefault
     (
-        dict, "alphaBed", 0.9, isoValue_, true, 1, false,
-        "alpha of the top of the bed (surface velocity), isoValue < . <= 1"
+        dict, "alphaBed", dimless, 0.9, bedRange,
+        "alpha of the top of the bed (surface velocity)"
     );
-    fitFraction_ = readRanged
+    if (!bedRange.contains(alphaBed_))
+    {
+        rangeError
+        (
+            dict, "alphaBed", alphaBed_,
+            bedRange.str("alphaBed") + " (the default; give alphaBed)"
+        );
+    }
+
+    fitFraction_ = getScalarInRangeOrDefault
     (
-        dict, "fitFraction", 0.6, 0, true, 1, false,
+        dict, "fitFraction", dimless, 0.6, interval::gtLe(0, 1),
         "central fraction of the surface chord used in the line fit"
     );
-    nSamples_ = readLabelRanged
+    nSamples_ = getLabelInRangeOrDefault
     (
         dict, "nSamples", 200, 10, 100000,
         "number of samples along the normal line"
     );
-    averageWindow_ = readRanged
+    averageWindow_ = getScalarInRangeOrDefault
     (
-        dict, "averageWindow", 0.5, 0, true, 1000, false,
+        dict, "averageWindow", dimless, 0.5, interval::gtLe(0, 1000),
         "averaging window at the end of the run, in revolutions"
     );
-    nBatches_ = readLabelRanged
+    nBatches_ = getLabelInRangeOrDefault
     (
         dict, "nBatches", 8, windowStatistics::minBatches, 1000,
         "batches of the standard error of the window means"
     );
-    nLayersBins_ = readLabelRanged
+    nLayersBins_ = getLabelInRangeOrDefault
     (
         dict, "nLayers", 0, 0, 10000,
         "0: layers of cells along the axis, > 0: number of z bins"
     );
+    readHistory_ = getSwitchOrDefault
+    (
+        dict, "readHistory", true,
+        "average the history rows of earlier runs too"
+    );
 
-    readHistory_ = true;
-    if (dict.found("readHistory", keyType::LITERAL))
-    {
-        ITstream& is = dict.lookup("readHistory", keyType::LITERAL);
-        const token tok(is);
-        bool ok = false;
-        if (tok.isWord())
-        {
-            const Switch sw(tok.wordToken(), true);
-            ok = sw.valid();
-            readHistory_ = sw;
-        }
-        else if (tok.isLabel() && (tok.labelToken() == 0 || tok.labelToken() == 1))
-        {
-            ok = true;
-            readHistory_ = tok.labelToken();
-        }
-        if (!ok)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'readHistory' " << tok << " in dictionary "
-                << dict.name() << " is not a switch: allowed yes/no, "
-                << "true/false, on/off" << Foam::nl << exit(FatalIOError);
-        }
-    }
-
-    interpolationScheme_ =
-        dict.lookupOrDefault<word>("interpolationScheme", "cellGradient");
+    interpolationScheme_ = getWordOrDefault
+    (
+        dict, "interpolationScheme", "cellGradient",
+        "the interpolation scheme on the normal line"
+    );
     if
     (
         interpolationScheme_ != "cellGradient"
@@ -284,23 +272,30 @@ bool Foam::functionObjects::drumObservables::read(const dictionary& dict)
             << Foam::nl << exit(FatalIOError);
     }
 
-    outlierDistance_ = readOptionalPositive
+    // Optional parameters: -1 (not checked) takes them from the case
+    outlierDistance_ = getScalarInRangeOrDefault
     (
-        dict, "outlierDistance",
+        dict, "outlierDistance", dimLength, -1, interval::gt(0),
         "distance from the fitted line beyond which surface points are "
         "rejected [m]"
     );
-    DUser_ = readOptionalPositive(dict, "D", "drum diameter [m]");
-    WUser_ = readOptionalPositive(dict, "W", "drum width [m]");
-    dpUser_ = readOptionalPositive(dict, "dp", "particle diameter [m]");
-    betaUser_ = -1;
-    if (dict.found("beta", keyType::LITERAL))
-    {
-        betaUser_ = readRanged
-        (
-            dict, "beta", 0, 0, false, 1, false, "wall slip coefficient"
-        );
-    }
+    DUser_ = getScalarInRangeOrDefault
+    (
+        dict, "D", dimLength, -1, interval::gt(0), "drum diameter [m]"
+    );
+    WUser_ = getScalarInRangeOrDefault
+    (
+        dict, "W", dimLength, -1, interval::gt(0), "drum width [m]"
+    );
+    dpUser_ = getScalarInRangeOrDefault
+    (
+        dict, "dp", dimLength, -1, interval::gt(0), "particle diameter [m]"
+    );
+    betaUser_ = getScalarInRangeOrDefault
+    (
+        dict, "beta", dimless, -1, interval::closed(0, 1),
+        "wall slip coefficient"
+    );
 
     return true;
 }

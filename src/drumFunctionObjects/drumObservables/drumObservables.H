@@ -379,38 +379,6 @@ private:
 
     // Private Member Functions
 
-        //- Read a scalar entry with a range check (open or closed ends)
-        static scalar readRanged
-        (
-            const dictionary& dict,
-            const word& key,
-            const scalar deflt,
-            const scalar low,
-            const bool lowOpen,
-            const scalar high,
-            const bool highOpen,
-            const char* meaning
-        );
-
-        //- Read an integer entry in [low, high]
-        static label readLabelRanged
-        (
-            const dictionary& dict,
-            const word& key,
-            const label deflt,
-            const label low,
-            const label high,
-            const char* meaning
-        );
-
-        //- Read an optional positive parameter (-1 if absent)
-        static scalar readOptionalPositive
-        (
-            const dictionary& dict,
-            const word& key,
-            const char* meaning
-        );
-
         //- Build the layers and the geometry (D, W)
         void calcGeometry();
 
