@@ -1,0 +1,54 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | rotatingGranularInterFoam
+   \\    /   O peration     |
+    \\  /    A nd           | An add-on to OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of rotatingGranularInterFoam, an add-on to OpenFOAM;
+    GPL-3.0-or-later.
+
+    It is free software: you can redistribute it and/or modify it under the
+    terms of the GNU General Public License as published by the Free Software
+    Foundation, either version 3 of the License, or (at your option) any
+    later version. It is distributed in the hope that it will be useful, but
+    WITHOUT ANY WARRANTY; see <http://www.gnu.org/licenses/>.
+\*---------------------------------------------------------------------------*/
+
+#include "couplingControl.H"
+#include "granularInput.H"
+#include "OStringStream.H"
+
+// * * * * * * * * * * * * * * * * Static Data * * * * * * * * * * * * * * * //
+
+constexpr Foam::scalar Foam::couplingControl::maxRatioDefault;
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::couplingControl::couplingControl(const dictionary& pimpleDict)
+:
+    maxRatio_(maxRatioDefault)
+{
+    read(pimpleDict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::couplingControl::read(const dictionary& pimpleDict)
+{
+    OStringStream what;
+    what<< "the largest rAtU/rAU of the consistent (SIMPLEC) coupling,"
+        << " a number >= 1, default " << maxRatioDefault;
+
+    maxRatio_ = granularInput::getScalarInRangeOrDefault
+    (
+        pimpleDict, "consistentMaxRatio", dimless, maxRatioDefault,
+        granularInput::interval::ge(1), what.str()
+    );
+}
+
+
+// ************************************************************************* //
