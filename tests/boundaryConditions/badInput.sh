@@ -8,17 +8,19 @@
 
 ns="value uniform (0 0 0);"
 
-# name | bottom patch entries | keyword the message must name
+# name | bottom patch entries | keyword the message must name | the
+# allowed range (or choice) it must state
+sl="slipLength >= 0 or the word inf"
 cases=(
-    "negative|type navierSlip; slipLength -1e-3; $ns|slipLength"
-    "missing|type navierSlip; $ns|slipLength"
-    "word|type navierSlip; slipLength large; $ns|slipLength"
-    "twoValues|type navierSlip; slipLength 1e-3 2e-3; $ns|slipLength"
-    "negativeDiameters|type navierSlip; slipLengthInDiameters -2; d 5e-4; $ns|slipLengthInDiameters"
-    "missingD|type navierSlip; slipLengthInDiameters 2; $ns|d"
-    "zeroD|type navierSlip; slipLengthInDiameters 2; d 0; $ns|d"
-    "infD|type navierSlip; slipLengthInDiameters 2; d inf; $ns|d"
-    "both|type navierSlip; slipLength 1e-3; slipLengthInDiameters 2; d 5e-4; $ns|slipLength and slipLengthInDiameters"
+    "negative|type navierSlip; slipLength -1e-3; $ns|slipLength|$sl"
+    "missing|type navierSlip; $ns|slipLength|give exactly one"
+    "word|type navierSlip; slipLength large; $ns|slipLength|$sl"
+    "twoValues|type navierSlip; slipLength 1e-3 2e-3; $ns|slipLength|$sl"
+    "negativeDiameters|type navierSlip; slipLengthInDiameters -2; d 5e-4; $ns|slipLengthInDiameters|slipLengthInDiameters >= 0 or the word inf"
+    "missingD|type navierSlip; slipLengthInDiameters 2; $ns|d|d > 0"
+    "zeroD|type navierSlip; slipLengthInDiameters 2; d 0; $ns|d|d > 0"
+    "infD|type navierSlip; slipLengthInDiameters 2; d inf; $ns|d|d > 0"
+    "both|type navierSlip; slipLength 1e-3; slipLengthInDiameters 2; d 5e-4; $ns|slipLength and slipLengthInDiameters|give exactly one"
 )
 
 makeCouetteCase base 4 1 "type navierSlip; slipLength 1e-3; $ns"
@@ -29,13 +31,7 @@ echo "ok: control case with slipLength 1e-3 runs"
 
 for entry in "${cases[@]}"
 do
-    IFS='|' read -r name bottom keyword <<< "$entry"
-    if [ "$name" != both ]
-    then
-        hint="allowed range of $keyword:"
-    else
-        hint="give exactly one"
-    fi
+    IFS='|' read -r name bottom keyword hint <<< "$entry"
     expectBadBottom base "$name" "$bottom" "$keyword" "$hint"
 done
 

@@ -11,15 +11,18 @@
 
 v="value uniform (0 0 0);"
 
-# name | bottom patch entries | keyword the message must name
+# name | bottom patch entries | keyword the message must name | the
+# allowed range (or choice) it must state
+mu="mu_w >= 0"
+angle="0 <= wallFrictionAngle < 90"
 cases=(
-    "negative|type coulombFriction; mu_w -0.1; $v|mu_w"
-    "missing|type coulombFriction; $v|mu_w"
-    "word|type coulombFriction; mu_w rough; $v|mu_w"
-    "twoValues|type coulombFriction; mu_w 0.3 0.4; $v|mu_w"
-    "angle90|type coulombFriction; wallFrictionAngle 90; $v|wallFrictionAngle"
-    "angleNegative|type coulombFriction; wallFrictionAngle -5; $v|wallFrictionAngle"
-    "both|type coulombFriction; mu_w 0.3; wallFrictionAngle 17; $v|mu_w and wallFrictionAngle"
+    "negative|type coulombFriction; mu_w -0.1; $v|mu_w|$mu"
+    "missing|type coulombFriction; $v|mu_w|give exactly one"
+    "word|type coulombFriction; mu_w rough; $v|mu_w|$mu"
+    "twoValues|type coulombFriction; mu_w 0.3 0.4; $v|mu_w|$mu"
+    "angle90|type coulombFriction; wallFrictionAngle 90; $v|wallFrictionAngle|$angle"
+    "angleNegative|type coulombFriction; wallFrictionAngle -5; $v|wallFrictionAngle|$angle"
+    "both|type coulombFriction; mu_w 0.3; wallFrictionAngle 17; $v|mu_w and wallFrictionAngle|give exactly one"
 )
 
 makeCouetteCase base 4 1 "type coulombFriction; wallFrictionAngle 17; $v"
@@ -32,13 +35,7 @@ echo "ok: control case with wallFrictionAngle 17 is read"
 
 for entry in "${cases[@]}"
 do
-    IFS='|' read -r name bottom keyword <<< "$entry"
-    if [ "$name" != both ] && [ "$name" != missing ]
-    then
-        hint="allowed range of $keyword:"
-    else
-        hint="give exactly one"
-    fi
+    IFS='|' read -r name bottom keyword hint <<< "$entry"
     expectBadBottom base "$name" "$bottom" "$keyword" "$hint"
 done
 

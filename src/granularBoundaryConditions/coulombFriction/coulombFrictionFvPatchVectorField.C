@@ -21,6 +21,7 @@ License
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
 #include "mathematicalConstants.H"
+#include "granularInput.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -29,48 +30,34 @@ void Foam::coulombFrictionFvPatchVectorField::readFriction
     const dictionary& dict
 )
 {
-    const bool coeff = dict.found("mu_w", keyType::LITERAL);
-    asAngle_ = dict.found("wallFrictionAngle", keyType::LITERAL);
+    using namespace granularInput;
 
-    if (coeff == asAngle_)
+    asAngle_ =
+        !eitherKeyword
+        (
+            dict, "mu_w", "wallFrictionAngle",
+            "mu_w (wall friction coefficient, a number >= 0) or"
+            " wallFrictionAngle (degrees, 0 <= angle < 90)"
+        );
+
+    if (asAngle_)
     {
-        FatalIOErrorInFunction(dict)
-            << (coeff ? "Both keywords mu_w and wallFrictionAngle given"
-                      : "Missing keyword mu_w")
-            << " in the coulombFriction entry " << dict.dictName() << " of "
-            << dict.name() << nl
-            << "    give exactly one: mu_w (wall friction coefficient, a "
-            << "number >= 0) or wallFrictionAngle (degrees, 0 <= angle < 90)"
-            << exit(FatalIOError);
-    }
-
-    const word key(coeff ? "mu_w" : "wallFrictionAngle");
-    ITstream& is = dict.lookup(key, keyType::LITERAL);
-    const bool isNumber = (is.size() == 1 && is[0].isNumber());
-    const scalar v = isNumber ? is[0].number() : 0;
-    const bool ok =
-        isNumber && (coeff ? (v >= 0 && std::isfinite(v)) : (v >= 0 && v < 90));
-
-    if (!ok)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Bad value of keyword " << key << " in the coulombFriction "
-            << "entry " << dict.dictName() << " of " << dict.name() << nl
-            << "    allowed range of " << key << ": "
-            << (coeff ? "a number >= 0 (wall friction coefficient)"
-                      : "0 <= angle < 90 (degrees; mu_w = tan(angle))")
-            << exit(FatalIOError);
-    }
-
-    if (coeff)
-    {
-        muW_ = v;
-        angle_ = 0;
+        angle_ = getScalarInRange
+        (
+            dict, "wallFrictionAngle", dimless, interval::geLt(0, 90),
+            "the coulombFriction wall friction angle [deg], mu_w ="
+            " tan(angle)"
+        );
+        muW_ = ::tan(angle_*constant::mathematical::pi/180);
     }
     else
     {
-        angle_ = v;
-        muW_ = ::tan(v*constant::mathematical::pi/180);
+        muW_ = getScalarInRange
+        (
+            dict, "mu_w", dimless, interval::ge(0),
+            "the coulombFriction wall friction coefficient, mu_w >= 0"
+        );
+        angle_ = 0;
     }
 }
 

@@ -20,141 +20,60 @@ License
 #include "navierSlipFvPatchVectorField.H"
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
-#include "OStringStream.H"
+#include "granularInput.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-bool Foam::navierSlipFvPatchVectorField::readEntry
-(
-    const dictionary& dict,
-    const word& keyword,
-    const bool allowZero,
-    const bool allowInf,
-    const word& units,
-    scalar& value
-)
-{
-    OStringStream allowed;
-    allowed<< (allowZero ? "a number >= 0" : "a number > 0");
-    if (!units.empty())
-    {
-        allowed<< " [" << units.c_str() << "]";
-    }
-    if (allowInf)
-    {
-        allowed<< ", or the word inf (full slip)";
-    }
-
-    if (!dict.found(keyword, keyType::LITERAL))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Missing keyword " << keyword << " in the navierSlip entry "
-            << dict.dictName() << " of " << dict.name() << nl
-            << "    allowed range of " << keyword << ": "
-            << allowed.str().c_str()
-            << exit(FatalIOError);
-    }
-
-    ITstream& is = dict.lookup(keyword, keyType::LITERAL);
-
-    bool finite = true;
-    bool good = (is.size() == 1);
-
-    if (good)
-    {
-        const token& tok = is[0];
-
-        if (tok.isNumber())
-        {
-            value = tok.number();
-            // False for NaN too
-            good = (allowZero ? (value >= 0) : (value > 0));
-        }
-        else if (allowInf && tok.isWord() && tok.wordToken() == "inf")
-        {
-            finite = false;
-            value = 0;
-        }
-        else
-        {
-            good = false;
-        }
-    }
-
-    if (!good)
-    {
-        OStringStream given;
-        forAll(is, i)
-        {
-            given<< (i ? " " : "") << is[i];
-        }
-
-        FatalIOErrorInFunction(dict)
-            << "Bad value '" << given.str().c_str()
-            << "' of keyword " << keyword << " in the navierSlip entry "
-            << dict.dictName() << " of " << dict.name() << nl
-            << "    allowed range of " << keyword << ": "
-            << allowed.str().c_str()
-            << exit(FatalIOError);
-    }
-
-    return finite;
-}
-
 
 void Foam::navierSlipFvPatchVectorField::readSlipLength
 (
     const dictionary& dict
 )
 {
-    const bool metres = dict.found("slipLength", keyType::LITERAL);
-    inDiameters_ = dict.found("slipLengthInDiameters", keyType::LITERAL);
+    using namespace granularInput;
 
-    if (metres && inDiameters_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Both keywords slipLength and slipLengthInDiameters given in "
-            << "the navierSlip entry " << dict.dictName() << " of "
-            << dict.name() << nl
-            << "    give exactly one: slipLength [m] (>= 0 or inf) or "
-            << "slipLengthInDiameters (>= 0 or inf) with d [m] (> 0)"
-            << exit(FatalIOError);
-    }
-
-    if (!metres && !inDiameters_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Missing keyword slipLength in the navierSlip entry "
-            << dict.dictName() << " of " << dict.name() << nl
-            << "    allowed range of slipLength: a number >= 0 [m], or the "
-            << "word inf (full slip)" << nl
-            << "    (or slipLengthInDiameters >= 0 or inf, with d > 0 [m])"
-            << exit(FatalIOError);
-    }
-
-    if (metres)
-    {
-        fullSlip_ = !readEntry(dict, "slipLength", true, true, "m", slipLength_);
-        slipLengthInDiameters_ = 0;
-        d_ = 0;
-        return;
-    }
-
-    fullSlip_ =
-        !readEntry
+    inDiameters_ =
+        !eitherKeyword
         (
-            dict,
-            "slipLengthInDiameters",
-            true,
-            true,
-            "grain diameters",
-            slipLengthInDiameters_
+            dict, "slipLength", "slipLengthInDiameters",
+            "slipLength [m] (>= 0 or inf) or slipLengthInDiameters"
+            " (>= 0 or inf) with d [m] (> 0)"
         );
 
-    // Grain diameter: a positive number
-    readEntry(dict, "d", false, false, "m", d_);
+    if (!inDiameters_)
+    {
+        slipLength_ = getScalarInRangeOrInf
+        (
+            dict, "slipLength", dimLength, interval::ge(0),
+            "the navierSlip slip length [m], slipLength >= 0 or the word"
+            " inf (full slip)"
+        );
+        slipLengthInDiameters_ = 0;
+        d_ = 0;
+        fullSlip_ = !std::isfinite(slipLength_);
+    }
+    else
+    {
+        slipLengthInDiameters_ = getScalarInRangeOrInf
+        (
+            dict, "slipLengthInDiameters", dimless, interval::ge(0),
+            "the navierSlip slip length in grain diameters,"
+            " slipLengthInDiameters >= 0 or the word inf (full slip)"
+        );
+        d_ = getScalarInRange
+        (
+            dict, "d", dimLength, interval::gt(0),
+            "the grain diameter d [m] of slipLengthInDiameters, d > 0"
+        );
+        fullSlip_ = !std::isfinite(slipLengthInDiameters_);
+        slipLength_ = slipLengthInDiameters_*d_;
+    }
 
-    slipLength_ = fullSlip_ ? 0 : slipLengthInDiameters_*d_;
+    // Full slip is held by the flag; the lengths are then written as inf
+    if (fullSlip_)
+    {
+        slipLength_ = 0;
+        slipLengthInDiameters_ = 0;
+    }
 }
 
 

@@ -140,20 +140,6 @@ class navierSlipFvPatchVectorField
 
     // Private Member Functions
 
-        //- Read a number (>= 0 if allowZero, else > 0) or, if allowInf,
-        //  the word inf; units are named in the message. Returns false for
-        //  inf. Missing, out-of-range or
-        //  unreadable input is a FatalIOError naming keyword, file and range
-        static bool readEntry
-        (
-            const dictionary& dict,
-            const word& keyword,
-            const bool allowZero,
-            const bool allowInf,
-            const word& units,
-            scalar& value
-        );
-
         //- Read the slip length entries of the dictionary
         void readSlipLength(const dictionary& dict);
 

@@ -252,6 +252,28 @@ Foam::scalar Foam::granularInput::getScalarInRangeOrDefault
 }
 
 
+Foam::scalar Foam::granularInput::getScalarInRangeOrInf
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    const interval& allowed,
+    const string& what
+)
+{
+    const entry* eptr = findPrimitive(dict, key, what);
+    if (eptr)
+    {
+        const ITstream& is = eptr->stream();
+        if (is.size() == 1 && is[0].isWord() && is[0].wordToken() == "inf")
+        {
+            return interval::inf;
+        }
+    }
+    return getScalarInRange(dict, key, dims, allowed, what);
+}
+
+
 Foam::label Foam::granularInput::getLabelInRangeOrDefault
 (
     const dictionary& dict,
@@ -372,6 +394,62 @@ Foam::word Foam::granularInput::getWordOrDefault
     }
 
     return is[0].wordToken();
+}
+
+
+Foam::word Foam::granularInput::getWordInListOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& allowed,
+    const string& what
+)
+{
+    const word value(getWordOrDefault(dict, key, deflt, what));
+
+    if (!allowed.found(value))
+    {
+        OStringStream words;
+        forAll(allowed, i)
+        {
+            words<< (i ? ", " : "") << allowed[i].c_str();
+        }
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " is '" << value << "', not an allowed word." << nl
+            << "Allowed: " << words.str().c_str() << " (default "
+            << deflt << "; " << what.c_str() << ")" << nl
+            << exit(FatalIOError);
+    }
+
+    return value;
+}
+
+
+bool Foam::granularInput::eitherKeyword
+(
+    const dictionary& dict,
+    const word& key1,
+    const word& key2,
+    const string& what
+)
+{
+    const bool has1 = dict.found(key1, keyType::LITERAL);
+    const bool has2 = dict.found(key2, keyType::LITERAL);
+
+    if (has1 == has2)
+    {
+        FatalIOErrorInFunction(dict)
+            << (has1 ? "Both keywords " : "Missing keyword ")
+            << key1 << (has1 ? " and " : " or ") << key2
+            << (has1 ? " given" : "") << " in dictionary "
+            << dict.name() << nl
+            << "    give exactly one: " << what.c_str() << nl
+            << exit(FatalIOError);
+    }
+
+    return has1;
 }
 
 

@@ -110,6 +110,12 @@ public:
         return {l, true, h, true};
     }
 
+    //- low <= value < high
+    static interval geLt(const scalar l, const scalar h)
+    {
+        return {l, false, h, true};
+    }
+
     //- True if v lies inside (never for NaN; inf only at an infinite end)
     bool contains(const scalar v) const;
 
@@ -160,6 +166,17 @@ scalar getScalarInRangeOrDefault
     const string& what
 );
 
+//- Read the required scalar entry key: a number in allowed, or the word
+//  inf, for which it returns infinity (e.g. a slip length: full slip)
+scalar getScalarInRangeOrInf
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    const interval& allowed,
+    const string& what
+);
+
 //- Read the optional integer entry key, low <= value <= high; deflt if it
 //  is absent
 label getLabelInRangeOrDefault
@@ -186,6 +203,29 @@ word getWordOrDefault
     const dictionary& dict,
     const word& key,
     const word& deflt,
+    const string& what
+);
+
+//- Read the optional word entry key, one of allowed; deflt if it is
+//  absent (e.g. an Enum's names: names.get(getWordInListOrDefault(dict,
+//  key, names[deflt], names.toc(), what)))
+word getWordInListOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& allowed,
+    const string& what
+);
+
+//- Stop with a FatalIOError unless exactly one of the entries key1 and
+//  key2 is in dict; true if it is key1
+//  \param what  the two choices, for the error message
+bool eitherKeyword
+(
+    const dictionary& dict,
+    const word& key1,
+    const word& key2,
     const string& what
 );
 
