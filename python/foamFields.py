@@ -1,5 +1,5 @@
 """Read OpenFOAM ASCII files: fields (uniform or nonuniform internalField)
-and the polyMesh.
+and the polyMesh; write a scalar field's internalField.
 
 This file is part of rotatingGranularInterFoam, an add-on to OpenFOAM;
 GPL-3.0-or-later.
@@ -10,7 +10,9 @@ project's cases use.
 
 - read_internal_field(path, n_cells): the internalField as a numpy array;
 - read_poly_mesh(case): points, faces, owner, neighbour of an ASCII
-  constant/polyMesh.
+  constant/polyMesh;
+- write_scalar_internal_field(path, values, template_text): a field file
+  whose internalField is the nonuniform list of values.
 """
 import os
 import re
@@ -60,6 +62,19 @@ def read_internal_field(path, n_cells=None):
     if len(values) != n:
         raise ValueError(f"{path}: expected {n} values, read {len(values)}")
     return values
+
+
+def write_scalar_internal_field(path, values, template_text):
+    """Write to path the field file template_text with its
+    'internalField ...;' replaced by the nonuniform list of values."""
+    body = "internalField   nonuniform List<scalar>\n%d\n(\n%s\n)\n;" % (
+        len(values), "\n".join("%.12g" % v for v in values))
+    text, n = re.subn(r"internalField\s+[^;]*;", lambda m: body, template_text,
+                      count=1)
+    if n != 1:
+        raise ValueError("no internalField entry in the template of %s" % path)
+    with open(path, "w") as f:
+        f.write(text)
 
 
 # ---------------------------------------------------------------------------
