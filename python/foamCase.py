@@ -65,3 +65,34 @@ def drum_parameters(case):
         return {}
     with open(path) as f:
         return dict(re.findall(r"^(\w+)\s+([^;\s]+);", f.read(), re.M))
+
+
+def keywords(case, dict_path, key=None):
+    """The keywords of the case's dictionary file `dict_path` (of its
+    sub-dictionary `key`, slash-separated, if given) as foamDictionary
+    lists them (patterns keep their quotes); None if `key` is not a
+    dictionary."""
+    cmd = ["foamDictionary", "-case", case, "-keywords",
+           os.path.join(case, dict_path)]
+    if key:
+        cmd[1:1] = ["-entry", key]
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    if out.returncode != 0:
+        return None
+    return out.stdout.split()
+
+
+def leaf_entries(case, dict_path, key=None):
+    """The slash-separated names of every entry of the dictionary file
+    `dict_path` (below `key` if given) that is not a sub-dictionary,
+    in the file's order (the FoamFile header left out)."""
+    names = []
+    for word in keywords(case, dict_path, key) or []:
+        if word == "FoamFile" and not key:
+            continue
+        name = key + "/" + word if key else word
+        if keywords(case, dict_path, name) is None:
+            names.append(name)
+        else:
+            names += leaf_entries(case, dict_path, name)
+    return names
