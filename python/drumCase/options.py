@@ -183,7 +183,7 @@ def parser():
     gn.add_argument("--n-correctors", type=int, help="PIMPLE pressure "
                     "correctors per outer loop (default 3, the thesis')")
     gn.add_argument("--n-alpha-corr", type=int, help="alpha (MULES) "
-                    "solutions per time step (standard 1, thesis 3)")
+                    "solutions per time step (standard 1, thesis 1)")
     gn.add_argument("--n-alpha-subcycles", type=int, help="alpha "
                     "sub-cycles per time step (standard 1, thesis 3)")
     gn.add_argument("--mules-corr", choices=("yes", "no"),
@@ -211,7 +211,7 @@ def parser():
                     "the wall needs faceCentre and --viscous-laplacian "
                     "corrected; doc/pressureReference.md)")
     gn.add_argument("--momentum-predictor", choices=("yes", "no"),
-                    help="PIMPLE momentumPredictor (default no)")
+                    help="PIMPLE momentumPredictor (standard no, thesis yes)")
     gn.add_argument("--consistent", choices=("yes", "no"),
                     help="PIMPLE consistent: SIMPLEC pressure-velocity "
                     "coupling, the pressure acting through 1/(A - H1) "
