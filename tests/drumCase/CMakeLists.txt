@@ -2,6 +2,7 @@
 # and exact initial fill, and the quiescent drum with the packaged interFoam
 rgif_test(drumCase.validation validation.sh TIMEOUT 120 LABELS drum quick)
 rgif_test(drumCase.thesisPreset thesisPreset.sh TIMEOUT 120 LABELS drum quick)
+rgif_test(drumCase.tutorialsCurrent tutorialsCurrent.sh TIMEOUT 120 LABELS drum quick tutorials)
 rgif_test(drumCase.meshFill meshFill.sh TIMEOUT 300 LABELS drum quick)
 rgif_test(drumCase.quiescent quiescent.sh TIMEOUT 300 LABELS drum quick)
 rgif_test(drumCase.solverAtRest solverAtRest.sh TIMEOUT 300 LABELS drum quick solver)
