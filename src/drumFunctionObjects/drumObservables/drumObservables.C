@@ -247,30 +247,14 @@ bool Foam::functionObjects::drumObservables::read(const dictionary& dict)
         "average the history rows of earlier runs too"
     );
 
-    interpolationScheme_ = getWordOrDefault
+    // Any interpolation scheme of OpenFOAM's run-time selection table,
+    // which includes this library's cellGradient
+    interpolationScheme_ = getWordInListOrDefault
     (
         dict, "interpolationScheme", "cellGradient",
+        interpolation<vector>::dictionaryConstructorTablePtr_->sortedToc(),
         "the interpolation scheme on the normal line"
     );
-    if
-    (
-        interpolationScheme_ != "cellGradient"
-     && (
-            !interpolation<vector>::dictionaryConstructorTablePtr_
-         || !interpolation<vector>::dictionaryConstructorTablePtr_->found
-            (
-                interpolationScheme_
-            )
-        )
-    )
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'interpolationScheme' " << interpolationScheme_
-            << " in dictionary " << dict.name() << " is not an "
-            << "interpolation scheme; allowed: cellGradient or one of "
-            << interpolation<vector>::dictionaryConstructorTablePtr_->sortedToc()
-            << Foam::nl << exit(FatalIOError);
-    }
 
     // Optional parameters: -1 (not checked) takes them from the case
     outlierDistance_ = getScalarInRangeOrDefault

@@ -19,83 +19,19 @@ Description
     Sampling along the normal line of class
     Foam::functionObjects::drumObservables (calcLayers): after the line fit
     of each layer (fitLayers), U, alpha and I are interpolated at nSamples
-    points of the normal line through the axis (the local class
-    lineInterpolator: cellGradient or an interpolation scheme of OpenFOAM),
-    and the local free surface, the surface velocity (u_mid, |u|, u_axial)
-    and the flowing-layer thickness h are taken from the samples.
+    points of the normal line through the axis (with the interpolation
+    scheme of the entry interpolationScheme; the default, cellGradient, is
+    class interpolationCellGradient), and the local free surface, the
+    surface velocity (u_mid, |u|, u_axial) and the flowing-layer thickness
+    h are taken from the samples.
 
 \*---------------------------------------------------------------------------*/
 
 #include "drumObservables.H"
 #include "drumObservablesTools.H"
 #include "interpolation.H"
-#include "gradScheme.H"
-#include "IStringStream.H"
 
 using namespace Foam::functionObjects::drumObservablesTools;
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- Values of a field at points in known cells: an interpolation scheme of
-//  OpenFOAM, or "cellGradient": the cell value plus the least-squares
-//  gradient times the offset from the cell centre (exact for linear fields
-//  on any mesh; on an extruded mesh at the cell-centre z the wall values of
-//  the end walls do not enter)
-template<class Type>
-class lineInterpolator
-{
-    typedef Foam::GeometricField<Type, Foam::fvPatchField, Foam::volMesh>
-        fieldType;
-    typedef Foam::GeometricField
-    <
-        typename Foam::outerProduct<Foam::vector, Type>::type,
-        Foam::fvPatchField,
-        Foam::volMesh
-    > gradFieldType;
-
-    const fieldType& vf_;
-    Foam::autoPtr<Foam::interpolation<Type>> interp_;
-    Foam::tmp<gradFieldType> grad_;
-
-public:
-
-    lineInterpolator(const Foam::word& scheme, const fieldType& vf)
-    :
-        vf_(vf)
-    {
-        using namespace Foam;
-        if (scheme == "cellGradient")
-        {
-            IStringStream is("leastSquares");
-            grad_ = fv::gradScheme<Type>::New(vf.mesh(), is)().grad
-            (
-                vf,
-                "drumObservablesGrad(" + vf.name() + ')'
-            );
-        }
-        else
-        {
-            interp_ = interpolation<Type>::New(scheme, vf);
-        }
-    }
-
-    Type operator()(const Foam::point& p, const Foam::label celli) const
-    {
-        if (interp_.valid())
-        {
-            return interp_->interpolate(p, celli);
-        }
-        return
-            vf_[celli]
-          + ((p - vf_.mesh().C()[celli]) & grad_()[celli]);
-    }
-};
-
-} // End anonymous namespace
-
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -114,15 +50,18 @@ void Foam::functionObjects::drumObservables::calcLayers(const scalar t)
     const volScalarField& alpha = *lookupOrRead(mesh_, alphaName_, alphaHold);
     const volScalarField* IPtr = lookupOrRead(mesh_, IName_, IHold);
 
-    const lineInterpolator<vector> interpU(interpolationScheme_, U);
-    const lineInterpolator<scalar> interpAlpha(interpolationScheme_, alpha);
-    autoPtr<lineInterpolator<scalar>> interpI;
+    const autoPtr<interpolation<vector>> interpU
+    (
+        interpolation<vector>::New(interpolationScheme_, U)
+    );
+    const autoPtr<interpolation<scalar>> interpAlpha
+    (
+        interpolation<scalar>::New(interpolationScheme_, alpha)
+    );
+    autoPtr<interpolation<scalar>> interpI;
     if (IPtr)
     {
-        interpI.reset
-        (
-            new lineInterpolator<scalar>(interpolationScheme_, *IPtr)
-        );
+        interpI = interpolation<scalar>::New(interpolationScheme_, *IPtr);
     }
 
     forAll(results_, l)
@@ -155,12 +94,12 @@ void Foam::functionObjects::drumObservables::calcLayers(const scalar t)
                 continue;
             }
             found[k] = 1;
-            const vector u = interpU(pFrame, celli);
+            const vector u = interpU->interpolate(pFrame, celli);
             uS[k] = frame_->labVelocity(pFrame, u, t);
-            aS[k] = interpAlpha(pFrame, celli);
+            aS[k] = interpAlpha->interpolate(pFrame, celli);
             if (interpI.valid())
             {
-                iS[k] = interpI()(pFrame, celli);
+                iS[k] = interpI->interpolate(pFrame, celli);
             }
         }
         if (Pstream::parRun())
