@@ -26,14 +26,12 @@ python3 - <<'PYEOF' || fail "power-law fit or table logic wrong"
 import math, sys
 import numpy as np
 import drumSweep as ds
+from testChecks import Checks
 
-bad = []
+checks = Checks()
 def check(name, v, e, tol):
-    ok = abs(v - e) <= tol
-    print("%s: %s = %.12g (expected %.12g, tolerance %.3g)"
-          % ("ok" if ok else "FAILED", name, v, e, tol))
-    if not ok:
-        bad.append(name)
+    checks.record(abs(v - e) <= tol, name, "%s = %.12g (expected %.12g, "
+                  "tolerance %.3g)" % (name, v, e, tol))
 
 x = np.array([0.26, 0.52, 1.05, 1.57])
 f = ds.fit_power_law(x, 2 * x ** 0.37)
@@ -74,7 +72,7 @@ check("exponent of theta_wall with a 10%-valid run left out",
 check("runs left out of theta_wall", len(g["excluded"]["theta_wall"]), 1, 0)
 check("points in the theta_centre fit (nothing left out)",
       g["fits"]["theta_centre"]["points"], 3, 0)
-sys.exit(1 if bad else 0)
+sys.exit(checks.summary())
 PYEOF
 
 # Bad input: named option, exit status 2, nothing run
@@ -109,13 +107,12 @@ runLogged log.drumSweep drumSweep sweep "${opts[@]}"
 python3 - <<'PYEOF' || fail "sweep.csv or sweepFits.json wrong"
 import json, math, sys
 import drumSweep as ds
+from testChecks import Checks
 
 rows = ds.read_csv("sweep/sweep.csv")
-bad = []
+checks = Checks()
 def check(name, ok, what):
-    print("%s: %s (%s)" % ("ok" if ok else "FAILED", name, what))
-    if not ok:
-        bad.append(name)
+    checks.record(ok, name, "%s (%s)" % (name, what))
 check("rows", len(rows) == 3, "%d rows, expected 3" % len(rows))
 for r, rpm in zip(rows, (5, 10, 15)):
     check("%s status" % r["name"], r["status"] == "ok",
@@ -152,7 +149,7 @@ for o in ds.OBSERVABLES:
           len(g["excluded"][o]) == sum(ds.valid_fraction(r, o) < 0.5
                                        for r in rows),
           "%s" % g["excluded"][o])
-sys.exit(1 if bad else 0)
+sys.exit(checks.summary())
 PYEOF
 
 # Resume: nothing re-run, same table
@@ -179,6 +176,7 @@ import numpy as np
 import drumObservables as dob
 import drumSweep as ds
 import foamCase
+from testChecks import Checks
 
 out = dob.output_dir("steady/rpm15")
 # the history's sampling: every executeInterval steps of at most maxDeltaT
@@ -191,11 +189,9 @@ sampling = float(foamCase.entry("steady/rpm15", "system/controlDict",
 s = dob.summary(out)
 h = dob.history(out)
 row = ds.read_csv("steady/sweep.csv")[0]
-bad = []
+checks = Checks()
 def check(name, ok, what):
-    print("%s: %s (%s)" % ("ok" if ok else "FAILED", name, what))
-    if not ok:
-        bad.append(name)
+    checks.record(ok, name, "%s (%s)" % (name, what))
 rev = s["revolutions"]
 check("first run not steady, so extended", row["extensions"] >= 1,
       "%d extensions" % row["extensions"])
@@ -212,7 +208,7 @@ check("history continuous from the start to the last time",
       and gaps.max() < 1.5 * sampling and (gaps > 0).all(),
       "t = %.4g .. %.6g, largest gap %.3g s, sampling %.3g s"
       % (t[0], t[-1], gaps.max(), sampling))
-sys.exit(1 if bad else 0)
+sys.exit(checks.summary())
 PYEOF
 
 #------------------------------------------------------------------------------
