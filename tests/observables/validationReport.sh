@@ -37,16 +37,23 @@ ds.write_csv(rows, os.path.join(work, "rate", "sweep.csv"))
 PY
 }
 
+# expectInReport PATTERN MESSAGE: doc.md has a line matching PATTERN, or
+# it is shown and the test fails with MESSAGE
+expectInReport()
+{
+    grep -q "$1" doc.md || { cat doc.md; fail "$2"; }
+}
+
 printf '# Validation\n\nkept before\n\n<!-- drumValidation begin -->\nold\n<!-- drumValidation end -->\n\nkept after\n' > doc.md
 
 makeTable good 0.37 1.05 1.20 2.5 5 10 15
 runLogged log.good drumValidation --report-only --work good --doc doc.md --plots plots
-grep -q "Omega^0.370 +- 0.000 (4 rates) | reproduced (within 0.05)" doc.md \
-    || { cat doc.md; fail "h_wall ~ Omega^0.37 was not found reproduced"; }
-grep -q "Omega^0.650 +- 0.000 (3 rates) | reproduced" doc.md \
-    || { cat doc.md; fail "theta ~ Omega^0.65 above 5 rpm was not found reproduced"; }
-grep -q "above 1: reproduced; growth: reproduced" doc.md \
-    || { cat doc.md; fail "the rising h_centre/h_wall was not found reproduced"; }
+expectInReport "Omega^0.370 +- 0.000 (4 rates) | reproduced (within 0.05)" \
+    "h_wall ~ Omega^0.37 was not found reproduced"
+expectInReport "Omega^0.650 +- 0.000 (3 rates) | reproduced" \
+    "theta ~ Omega^0.65 above 5 rpm was not found reproduced"
+expectInReport "above 1: reproduced; growth: reproduced" \
+    "the rising h_centre/h_wall was not found reproduced"
 grep -q "^kept before$" doc.md && grep -q "^kept after$" doc.md && ! grep -q "^old$" doc.md \
     || { cat doc.md; fail "the report did not replace exactly its own section"; }
 [ "$(grep -c "drumValidation begin" doc.md)" = 1 ] || fail "two report sections"
@@ -55,10 +62,10 @@ echo "ok: exponents 0.37 and 0.65 reproduced, the section replaced, the plot wri
 
 makeTable bad 0.25 1.20 1.05 2.5 5 10 15
 runLogged log.bad drumValidation --report-only --work bad --doc doc.md --plots plots
-grep -q "Omega^0.250 +- 0.000 (4 rates) | not reproduced" doc.md \
-    || { cat doc.md; fail "h_wall ~ Omega^0.25 was not found not reproduced"; }
-grep -q "growth: not reproduced (falls by" doc.md \
-    || { cat doc.md; fail "the falling h_centre/h_wall was not found not reproduced"; }
+expectInReport "Omega^0.250 +- 0.000 (4 rates) | not reproduced" \
+    "h_wall ~ Omega^0.25 was not found not reproduced"
+expectInReport "growth: not reproduced (falls by" \
+    "the falling h_centre/h_wall was not found not reproduced"
 echo "ok: exponent 0.25 and a falling ratio not reproduced"
 
 # h_centre below h_wall beyond the error bars: not reproduced, whatever the
@@ -71,8 +78,8 @@ echo "ok: h_centre/h_wall below 1 not reproduced"
 
 makeTable two 0.37 1.05 1.20 5 10
 runLogged log.two drumValidation --report-only --work two --doc doc.md --plots plots
-grep -q "not decided (fewer than 3 rates)" doc.md \
-    || { cat doc.md; fail "two rates were not left undecided"; }
+expectInReport "not decided (fewer than 3 rates)" \
+    "two rates were not left undecided"
 echo "ok: two rates: not decided"
 
 # (f, g) on a synthetic 5 rpm case: written times 12 .. 24 s in its window,
