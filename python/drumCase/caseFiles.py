@@ -18,6 +18,11 @@ def parameters_dict(P):
     """The body of system/drumParameters: the case's parameters, read back
     by makeDrumCase --set-fill (fill, mesh) and the post-processing."""
     kind, val = P["slip"]
+
+    def plain(*keys):
+        """The lines 'key value;' of the parameters P[key]."""
+        return ["%-16s%s;" % (key, fmt(P[key])) for key in keys]
+
     lines = [
         "// Written by makeDrumCase: the parameters of this case. Read back by",
         "// 'makeDrumCase --set-fill .' (fill, mesh); informative otherwise.",
@@ -26,12 +31,7 @@ def parameters_dict(P):
         "W               %s;     // drum width (m), AR = W/D = %s"
         % (fmt(P["W"]), fmt(P["AR"])),
         "fill            %s;     // fill fraction of the volume" % fmt(P["fill"]),
-        "d               %s;" % fmt(P["d"]),
-        "rho_p           %s;" % fmt(P["rho_p"]),
-        "phi             %s;" % fmt(P["phi"]),
-        "mu_s            %s;" % fmt(P["mu_s"]),
-        "mu_2            %s;" % fmt(P["mu_2"]),
-        "I0              %s;" % fmt(P["I0"]),
+    ] + plain("d", "rho_p", "phi", "mu_s", "mu_2", "I0") + [
         "rheology        %s;" % P["rheology"],
         "nuAir           %s;     // m2/s (constant/transportProperties)"
         % fmt(P["nuAir"]),
@@ -49,13 +49,8 @@ def parameters_dict(P):
         % P["layout"],
         "mesh            %s;     // block (O-grid), poly (polyDualMesh), "
         "snappy, cartesian" % P["mesh"],
-        "nAcross         %d;" % P["nAcross"],
-        "nz              %d;" % P["nz"],
-        "innerRatio      %s;" % fmt(P["innerRatio"]),
-        "innerCurvature  %s;" % fmt(P["innerCurvature"]),
-        "radialGrading   %s;" % fmt(P["radialGrading"]),
-        "endWallGrading  %s;" % fmt(P["endWallGrading"]),
-        "centreGrading   %s;" % fmt(P["centreGrading"]),
+    ] + plain("nAcross", "nz", "innerRatio", "innerCurvature",
+              "radialGrading", "endWallGrading", "centreGrading") + [
         "solver          %s;" % P["solver"],
         "preset          %s;     // numerical settings (system/fvSolution, "
         "controlDict)" % P["preset"],
@@ -63,10 +58,7 @@ def parameters_dict(P):
     if P["mesh"] == "snappy":
         lines += [
             "lifters         %d;     // snappy: bars on the wall" % P["lifters"],
-            "lifterHeight    %s;" % fmt(P["lifterHeight"]),
-            "lifterWidth     %s;" % fmt(P["lifterWidth"]),
-            "snappyLevel     %d;" % P["snappyLevel"],
-        ]
+        ] + plain("lifterHeight", "lifterWidth", "snappyLevel")
     return "\n".join(lines) + "\n"
 
 

@@ -53,8 +53,21 @@ def segment_fill_height(fill):
 
 
 def resolve(a):
-    """Validate the options and derive the case parameters (a dict)."""
-    P = {}
+    """Validate the options a (options.parser's) and derive the case
+    parameters (a dict); InputError at the first bad option. The options of
+    the numerical settings that are not given get the preset's values (in
+    a)."""
+    P = _drum(a)
+    P.update(_rotation(a, P["R"]))
+    P.update(_walls(a))
+    P.update(_numerics(a, P["omega"]))
+    P.update(_mesh(a, P["R"], P["W"]))
+    P.update(_run(a, P["omega"]))
+    return P
+
+
+def _drum(a):
+    """The drum's size and fill, the grains."""
     check(a.D > 0, "--D", "> 0 m", a.D)
     if a.W is not None:
         check(a.W > 0, "--W", "> 0 m", a.W)
@@ -78,7 +91,15 @@ def resolve(a):
     if nu_max is None and a.rheology == "muI":
         nu_max = 100.0
     check(a.nu_grains > 0, "--nu-grains", "> 0 m2/s", a.nu_grains)
+    return dict(D=a.D, R=R, W=W, AR=W / a.D, fill=a.fill, d=a.d,
+                rho_p=a.rho_p, phi=a.phi, rho=a.phi * a.rho_p, mu_s=a.mu_s,
+                mu_2=a.mu_2, I0=a.I0, nuMax=nu_max, rheology=a.rheology,
+                nuGrains=a.nu_grains, solver=a.solver)
 
+
+def _rotation(a, R):
+    """The rotation rate (one of --rpm, --omega, --Fr); a warning outside
+    the rolling regime."""
     if a.omega is not None:
         check(a.omega >= 0, "--omega", ">= 0 rad/s", a.omega)
         omega = a.omega
@@ -100,7 +121,11 @@ def resolve(a):
         warn("Fr = Omega^2 R/g = %.3g is outside the rolling regime "
              "%g <= Fr <= %g (slumping below, cascading/cataracting above; "
              "the model has neither)" % (Fr, FR_MIN, FR_MAX))
+    return dict(omega=omega, rpm=rpm, Fr=Fr)
 
+
+def _walls(a):
+    """The wall slip (--beta or --slip-length) and Coulomb friction."""
     if a.slip_length is not None:
         check(a.slip_length >= 0, "--slip-length", ">= 0 m", a.slip_length)
         slip = ("navierSlip", a.slip_length)
@@ -120,7 +145,13 @@ def resolve(a):
         if a.two_d:
             on = "wall"
         friction = (a.wall_friction, on)
+    return dict(slip=slip, friction=friction)
 
+
+def _numerics(a, omega):
+    """The O-grid's and polyDualMesh's shape options, then the numerical
+    settings: the preset's where no option is given (set in a), checked;
+    the step cap at rest."""
     check(a.n_across >= MIN_CELLS_ACROSS, "--n-across",
           ">= %d cells across the diameter" % MIN_CELLS_ACROSS, a.n_across)
     check(0.1 <= a.inner_ratio <= 0.9, "--inner-ratio", "0.1 .. 0.9",
@@ -176,7 +207,41 @@ def resolve(a):
               a.p_tolerance)
     check(a.gamg_coarsest >= 1, "--gamg-coarsest", ">= 1", a.gamg_coarsest)
     check(a.n_procs >= 1, "--n-procs", ">= 1", a.n_procs)
+    return dict(
+        maxCo=a.max_co, maxAlphaCo=a.max_alpha_co, maxDeltaT=a.max_delta_t,
+        nOuter=a.n_outer, outerTolerance=a.outer_tolerance,
+        nCorrectors=a.n_correctors, nAlphaCorr=a.n_alpha_corr,
+        nAlphaSubCycles=a.n_alpha_subcycles, mulesCorr=a.mules_corr,
+        nLimiterIter=a.n_limiter_iter, pRelTol=a.p_rel_tol,
+        pTolerance=a.p_tolerance,
+        gamgSmoother=a.gamg_smoother, gamgCoarsest=a.gamg_coarsest,
+        preset=a.preset,
+        momentumPredictor=a.momentum_predictor,
+        consistent=a.consistent,
+        pressureReference=a.pressure_reference,
+        hydrostaticReference=a.hydrostatic_reference,
+        # At rest (rotatingGranularInterFoam, gh from the free
+        # surface) the level-cut buoyancy balances a surface that cuts
+        # cells (doc/pressureReference.md)
+        buoyancyPotential=(
+            a.buoyancy_potential if buoyancy_potential_given
+            or omega != 0 or a.solver != "rotatingGranularInterFoam"
+            or a.hydrostatic_reference != "freeSurface"
+            else "cutLevel"),
+        viscousLaplacian=(
+            a.viscous_laplacian or ("uncorrected" if omega == 0
+                                    and a.solver
+                                    == "rotatingGranularInterFoam"
+                                    else a.non_orthogonal)),
+        buoyancySnGrad=(a.buoyancy_sngrad or ("uncorrected" if omega == 0
+                        else "corrected")),
+        nonOrth=a.non_orthogonal, pSolver=a.p_solver, nProcs=a.n_procs,
+        nuAir=a.nu_air)
 
+
+def _mesh(a, R, W):
+    """The mesh: resolution of the fill, layout, the snappyHexMesh
+    options, cells along z."""
     # The fill must be resolved: cells across the bed and the air gap on the
     # vertical through the axis (the O-grid is near-uniform there)
     h = segment_fill_height(a.fill)
@@ -225,6 +290,18 @@ def resolve(a):
     else:
         length = W if layout == "full" else 0.5 * W
         nz = max(4, int(math.ceil(length / dx)))
+    return dict(
+        layout=layout, nz=nz, mesh=a.mesh, polyAngle=a.poly_angle,
+        nAcross=a.n_across, endWallGrading=a.end_wall_grading,
+        centreGrading=a.centre_grading, innerRatio=a.inner_ratio,
+        innerCurvature=a.inner_curvature, radialGrading=a.radial_grading,
+        lifters=a.lifters, lifterHeight=lifter_h, lifterWidth=lifter_w,
+        snappyLevel=snappy_level)
+
+
+def _run(a, omega):
+    """The run's end time and writes, the observables' averaging and
+    interval, serial or parallel."""
     if a.end_time is not None:
         check(a.end_time > 0, "--end-time", "> 0 s", a.end_time)
         end_time = a.end_time
@@ -246,51 +323,7 @@ def resolve(a):
           "0 < N <= 1000 revolutions", a.average_window)
     check(a.observe_interval >= 1, "--observe-interval", ">= 1 time steps",
           a.observe_interval)
-
-    P.update(averageWindow=a.average_window,
-             observeInterval=a.observe_interval)
-    P.update(D=a.D, R=R, W=W, AR=W / a.D, fill=a.fill, d=a.d, rho_p=a.rho_p,
-             phi=a.phi, rho=a.phi * a.rho_p, mu_s=a.mu_s, mu_2=a.mu_2,
-             I0=a.I0, nuMax=nu_max, rheology=a.rheology, omega=omega,
-             rpm=rpm, Fr=Fr, slip=slip, friction=friction, layout=layout,
-             nz=nz,
-             mesh=a.mesh, polyAngle=a.poly_angle, nAcross=a.n_across,
-             endWallGrading=a.end_wall_grading,
-             centreGrading=a.centre_grading, innerRatio=a.inner_ratio,
-             innerCurvature=a.inner_curvature,
-             radialGrading=a.radial_grading, solver=a.solver,
-             lifters=a.lifters, lifterHeight=lifter_h, lifterWidth=lifter_w,
-             snappyLevel=snappy_level,
-             nuGrains=a.nu_grains, nuAir=a.nu_air, endTime=end_time, endDesc=end_desc,
-             writeInterval=write_interval, maxCo=a.max_co,
-             maxAlphaCo=a.max_alpha_co, maxDeltaT=a.max_delta_t,
-             nOuter=a.n_outer, outerTolerance=a.outer_tolerance,
-             nCorrectors=a.n_correctors, nAlphaCorr=a.n_alpha_corr,
-             nAlphaSubCycles=a.n_alpha_subcycles, mulesCorr=a.mules_corr,
-             nLimiterIter=a.n_limiter_iter, pRelTol=a.p_rel_tol,
-             pTolerance=a.p_tolerance,
-             gamgSmoother=a.gamg_smoother, gamgCoarsest=a.gamg_coarsest,
-             preset=a.preset,
-             momentumPredictor=a.momentum_predictor,
-             consistent=a.consistent,
-             pressureReference=a.pressure_reference,
-             hydrostaticReference=a.hydrostatic_reference,
-             # At rest (rotatingGranularInterFoam, gh from the free
-             # surface) the level-cut buoyancy balances a surface that cuts
-             # cells (doc/pressureReference.md)
-             buoyancyPotential=(
-                 a.buoyancy_potential if buoyancy_potential_given
-                 or omega != 0 or a.solver != "rotatingGranularInterFoam"
-                 or a.hydrostatic_reference != "freeSurface"
-                 else "cutLevel"),
-             viscousLaplacian=(
-                 a.viscous_laplacian or ("uncorrected" if omega == 0
-                                         and a.solver
-                                         == "rotatingGranularInterFoam"
-                                         else a.non_orthogonal)),
-             buoyancySnGrad=(a.buoyancy_sngrad or ("uncorrected" if omega == 0
-                             else "corrected")),
-             nonOrth=a.non_orthogonal, pSolver=a.p_solver, nProcs=a.n_procs,
-             parallel=a.parallel)
-    return P
-
+    return dict(endTime=end_time, endDesc=end_desc,
+                writeInterval=write_interval,
+                averageWindow=a.average_window,
+                observeInterval=a.observe_interval, parallel=a.parallel)
