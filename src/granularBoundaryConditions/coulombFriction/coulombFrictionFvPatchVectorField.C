@@ -23,16 +23,16 @@ License
 #include "mathematicalConstants.H"
 #include "granularInput.H"
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Private Classes  * * * * * * * * * * * * * //
 
-void Foam::coulombFrictionFvPatchVectorField::readFriction
+Foam::coulombFrictionFvPatchVectorField::frictionEntry::frictionEntry
 (
     const dictionary& dict
 )
 {
     using namespace granularInput;
 
-    asAngle_ =
+    asAngle =
         !eitherKeyword
         (
             dict, "mu_w", "wallFrictionAngle",
@@ -40,25 +40,50 @@ void Foam::coulombFrictionFvPatchVectorField::readFriction
             " wallFrictionAngle (degrees, 0 <= angle < 90)"
         );
 
-    if (asAngle_)
+    if (asAngle)
     {
-        angle_ = getScalarInRange
+        angle = getScalarInRange
         (
             dict, "wallFrictionAngle", dimless, interval::geLt(0, 90),
             "the coulombFriction wall friction angle [deg], mu_w ="
             " tan(angle)"
         );
-        muW_ = ::tan(angle_*constant::mathematical::pi/180);
+        muW = ::tan(angle*constant::mathematical::pi/180);
     }
     else
     {
-        muW_ = getScalarInRange
+        muW = getScalarInRange
         (
             dict, "mu_w", dimless, interval::ge(0),
             "the coulombFriction wall friction coefficient, mu_w >= 0"
         );
-        angle_ = 0;
     }
+
+    pName = getWordOrDefault(dict, "p", "p", "the pressure field's name");
+    rhoName = getWordOrDefault(dict, "rho", "rho", "the density field's name");
+    nuName = getWordOrDefault
+    (
+        dict, "nu", "nu", "the kinematic viscosity field's name"
+    );
+}
+
+
+void Foam::coulombFrictionFvPatchVectorField::frictionEntry::write
+(
+    Ostream& os
+) const
+{
+    if (asAngle)
+    {
+        os.writeEntry("wallFrictionAngle", angle);
+    }
+    else
+    {
+        os.writeEntry("mu_w", muW);
+    }
+    os.writeEntryIfDifferent<word>("p", "p", pName);
+    os.writeEntryIfDifferent<word>("rho", "rho", rhoName);
+    os.writeEntryIfDifferent<word>("nu", "nu", nuName);
 }
 
 
@@ -70,16 +95,10 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
     const DimensionedField<vector, volMesh>& iF
 )
 :
-    partialSlipFvPatchVectorField(p, iF),
-    muW_(0),
-    asAngle_(false),
-    angle_(0),
-    pName_("p"),
-    rhoName_("rho"),
-    nuName_("nu"),
+    granularWallFvPatchVectorField(p, iF),
+    friction_(),
     slipDeficit_(p.size(), Zero)
 {
-    refValue() = Zero;
     valueFraction() = 1;
 }
 
@@ -91,24 +110,14 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
     const dictionary& dict
 )
 :
-    partialSlipFvPatchVectorField(p, iF),
-    muW_(0),
-    asAngle_(false),
-    angle_(0),
-    pName_(dict.lookupOrDefault<word>("p", "p")),
-    rhoName_(dict.lookupOrDefault<word>("rho", "rho")),
-    nuName_(dict.lookupOrDefault<word>("nu", "nu")),
+    granularWallFvPatchVectorField(p, iF, dict),
+    friction_(dict),
     slipDeficit_(p.size(), Zero)
 {
-    patchType() = dict.lookupOrDefault<word>("patchType", word::null);
-
-    readFriction(dict);
-
-    // The wall is at rest: refValue is zero. The state (stick or slide) is
-    // decided again from the cells at the first evaluation in a time step;
-    // until then the written wall value stands (a restart continues the
-    // run), or, without one, the wall sticks
-    refValue() = Zero;
+    // The state (stick or slide) is decided again from the cells at the
+    // first evaluation in a time step; until then the written wall value
+    // stands (a restart continues the run), or, without one, the wall
+    // sticks
     valueFraction() = 1;
     if (dict.found("value"))
     {
@@ -144,13 +153,8 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
     const fvPatchFieldMapper& mapper
 )
 :
-    partialSlipFvPatchVectorField(ptf, p, iF, mapper),
-    muW_(ptf.muW_),
-    asAngle_(ptf.asAngle_),
-    angle_(ptf.angle_),
-    pName_(ptf.pName_),
-    rhoName_(ptf.rhoName_),
-    nuName_(ptf.nuName_),
+    granularWallFvPatchVectorField(ptf, p, iF, mapper),
+    friction_(ptf.friction_),
     slipDeficit_(ptf.slipDeficit_, mapper)
 {}
 
@@ -160,13 +164,8 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
     const coulombFrictionFvPatchVectorField& ptf
 )
 :
-    partialSlipFvPatchVectorField(ptf),
-    muW_(ptf.muW_),
-    asAngle_(ptf.asAngle_),
-    angle_(ptf.angle_),
-    pName_(ptf.pName_),
-    rhoName_(ptf.rhoName_),
-    nuName_(ptf.nuName_),
+    granularWallFvPatchVectorField(ptf),
+    friction_(ptf.friction_),
     slipDeficit_(ptf.slipDeficit_)
 {}
 
@@ -177,13 +176,8 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
     const DimensionedField<vector, volMesh>& iF
 )
 :
-    partialSlipFvPatchVectorField(ptf, iF),
-    muW_(ptf.muW_),
-    asAngle_(ptf.asAngle_),
-    angle_(ptf.angle_),
-    pName_(ptf.pName_),
-    rhoName_(ptf.rhoName_),
-    nuName_(ptf.nuName_),
+    granularWallFvPatchVectorField(ptf, iF),
+    friction_(ptf.friction_),
     slipDeficit_(ptf.slipDeficit_)
 {}
 
@@ -229,8 +223,8 @@ void Foam::coulombFrictionFvPatchVectorField::updateCoeffs()
     const objectRegistry& db = this->db();
     if
     (
-        !db.foundObject<volScalarField>(pName_)
-     || !db.foundObject<volScalarField>(nuName_)
+        !db.foundObject<volScalarField>(friction_.pName)
+     || !db.foundObject<volScalarField>(friction_.nuName)
     )
     {
         // Before the solver has created p and the viscosity (U is read
@@ -240,13 +234,13 @@ void Foam::coulombFrictionFvPatchVectorField::updateCoeffs()
             FatalErrorInFunction
                 << "coulombFriction on patch " << patch().name()
                 << " of field " << internalField().name() << " needs the "
-                << "pressure field '" << pName_ << "' and the kinematic "
-                << "viscosity field '" << nuName_ << "' (entries p and nu;"
+                << "pressure field '" << friction_.pName << "' and the kinematic "
+                << "viscosity field '" << friction_.nuName << "' (entries p and nu;"
                 << " interFoam-family solvers register p and nu), found "
-                << (db.foundObject<volScalarField>(pName_) ? "" : "no ")
-                << pName_ << " and "
-                << (db.foundObject<volScalarField>(nuName_) ? "" : "no ")
-                << nuName_ << exit(FatalError);
+                << (db.foundObject<volScalarField>(friction_.pName) ? "" : "no ")
+                << friction_.pName << " and "
+                << (db.foundObject<volScalarField>(friction_.nuName) ? "" : "no ")
+                << friction_.nuName << exit(FatalError);
         }
         f = 1;
         partialSlipFvPatchVectorField::updateCoeffs();
@@ -254,14 +248,14 @@ void Foam::coulombFrictionFvPatchVectorField::updateCoeffs()
     }
 
     const fvPatchScalarField& pw =
-        patch().lookupPatchField<volScalarField, scalar>(pName_);
+        patch().lookupPatchField<volScalarField, scalar>(friction_.pName);
     scalarField muf
     (
-        patch().lookupPatchField<volScalarField, scalar>(nuName_)
+        patch().lookupPatchField<volScalarField, scalar>(friction_.nuName)
     );
-    if (db.foundObject<volScalarField>(rhoName_))
+    if (db.foundObject<volScalarField>(friction_.rhoName))
     {
-        muf *= patch().lookupPatchField<volScalarField, scalar>(rhoName_);
+        muf *= patch().lookupPatchField<volScalarField, scalar>(friction_.rhoName);
     }
 
     const scalarField& dC = patch().deltaCoeffs();
@@ -272,7 +266,7 @@ void Foam::coulombFrictionFvPatchVectorField::updateCoeffs()
     {
         const vector ut = Uc[facei] - nf[facei]*(nf[facei] & Uc[facei]);
         const scalar magUt = mag(ut);
-        const scalar tauMax = muW_*pw[facei];
+        const scalar tauMax = friction_.muW*pw[facei];
         const scalar tau0 = muf[facei]*dC[facei]*magUt;
 
         if (pw[facei] <= 0)
@@ -318,24 +312,6 @@ void Foam::coulombFrictionFvPatchVectorField::evaluate
     const vectorField deficit(slipDeficit_);
     partialSlipFvPatchVectorField::evaluate(commsType);
     vectorField::operator+=(deficit);
-}
-
-
-void Foam::coulombFrictionFvPatchVectorField::write(Ostream& os) const
-{
-    fvPatchVectorField::write(os);
-    if (asAngle_)
-    {
-        os.writeEntry("wallFrictionAngle", angle_);
-    }
-    else
-    {
-        os.writeEntry("mu_w", muW_);
-    }
-    os.writeEntryIfDifferent<word>("p", "p", pName_);
-    os.writeEntryIfDifferent<word>("rho", "rho", rhoName_);
-    os.writeEntryIfDifferent<word>("nu", "nu", nuName_);
-    writeEntry("value", os);
 }
 
 

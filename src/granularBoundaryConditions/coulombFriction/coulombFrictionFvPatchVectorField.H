@@ -24,46 +24,21 @@ Group
 Description
     Coulomb friction of a granular wall: the wall holds the grains while the
     tangential stress it carries is below mu_w p, and lets them slide with
-    the stress held at mu_w p beyond that.
+    the stress held at mu_w p beyond that; where p <= 0 it is free slip.
 
-    On the wall (outward unit normal n): u . n = 0, and with the wall's
-    tangential stress tau_w, the wall pressure p (the pressure the rheology
-    sees, relative to the free surface) and the friction coefficient mu_w
+    A partialSlip decided per face from the no-slip stress of the current
+    wall-cell velocity, tau_0 = mu_f |u_t,c| deltaCoeffs (mu_f = rho nu on
+    the face): tau_0 <= mu_w p sticks (valueFraction 1, implicit), beyond
+    that the face slides (valueFraction 0) with the wall value
+    u_t,c - (mu_w p/(mu_f deltaCoeffs)) t, so that a sliding face carries
+    exactly mu_w p. The state is decided again whenever U's boundary
+    conditions are evaluated. The discretisation, why the switch does not
+    chatter and the tests: doc/wallSlip.md section 4.
 
-        |tau_w| <  mu_w p   ->  stick:  u_t,wall = 0
-        |tau_w| =  mu_w p   ->  slide:  tau_w = mu_w p, against the slip
-        p <= 0              ->  free slip (no stress)
-
-    Discretised on OpenFOAM's partialSlip (the normal component implicit,
-    u . n = 0), with mu_f = rho nu on the face (the face viscosity of the
-    momentum equation's laplacian) and the no-slip stress of the current
-    wall-cell velocity, tau_0 = mu_f |u_t,c| deltaCoeffs:
-
-        p <= 0:            free slip, u_wall = u_t,c
-        tau_0 <= mu_w p:   stick, u_wall = 0 (valueFraction 1, implicit)
-        tau_0 >  mu_w p:   slide, u_wall = u_t,c - (mu_w p/(mu_f deltaCoeffs)) t
-                           (valueFraction 0: the wall stress mu_w p along
-                           t = u_t,c/|u_t,c| is an explicit source)
-
-    so a sliding face carries exactly mu_w p at every solve, whatever the
-    velocity does within the step, and the slip is what carries that stress
-    through the wall cell. The state of each face is decided again from the
-    current cell velocity whenever U's boundary conditions are evaluated
-    (every momentum matrix and every pressure corrector). The switch cannot
-    chatter: the sliding wall value tends to zero as tau_0 falls to mu_w p,
-    so the wall velocity is continuous across the switch, and a face that
-    slows down sticks (tau_0 falls with |u_t,c|) instead of reversing. (An
-    implicit drag tau_0/|u_t,c| lagged by a step instead, the partialSlip
-    valueFraction min(1, mu_w p/tau_0), let a sliding incline start as a
-    sticking one and shear like a Bagnold layer: tests/boundaryConditions/
-    coulombIncline.)
-
-    The wall is at rest in the solver's frame (the drum frame of
-    rotatingGranularInterFoam). The condition needs registered fields p and
-    nu (the mixture viscosity of the interFoam family; a solver without
-    them stops with an error at its first time step). With a density field
-    (rho) p and the stresses are in Pa; without one p is kinematic and
-    mu_f = nu.
+    The wall is at rest in the solver's frame. The condition needs
+    registered fields p and nu (the interFoam family's; without them it
+    stops at the first time step); with a density field rho, p and the
+    stresses are in Pa, without one p is kinematic and mu_f = nu.
 
 Usage
     \table
@@ -73,17 +48,16 @@ Usage
         p          | name of the pressure field                 | no       | p
         rho        | name of the density field (if present)     | no       | rho
         nu         | name of the kinematic viscosity field      | no       | nu
-        value      | wall value (re-evaluated from the cells)   | no       |
+        value      | wall value: zero sticks, else slides       | no       |
     \endtable
 
-    The written wall value carries the state: zero is a sticking face,
-    anything else a sliding one with the deficit from the cell (so a
-    restart continues the run: tests/boundaryConditions/coulombIncline).
-    Exactly one of mu_w and wallFrictionAngle must be given. Negative,
-    missing, unreadable or doubly given entries stop with a FatalIOError
-    naming the keyword, the dictionary file and the allowed range.
+    Exactly one of mu_w and wallFrictionAngle must be given; bad input
+    stops with a FatalIOError naming the keyword, the file and the allowed
+    range. The written wall value carries the state, so a restart
+    continues the run.
 
-    Example of the boundary condition specification:
+    Example of the boundary condition specification (with
+    libs ("libgranularBoundaryConditions.so") in the controlDict):
     \verbatim
     wall
     {
@@ -100,13 +74,8 @@ Usage
     }
     \endverbatim
 
-    Load the library in the controlDict:
-    \verbatim
-    libs ("libgranularBoundaryConditions.so");
-    \endverbatim
-
 See also
-    Foam::partialSlipFvPatchField
+    Foam::granularWallFvPatchVectorField
     Foam::navierSlipFvPatchVectorField
 
 SourceFiles
@@ -117,7 +86,7 @@ SourceFiles
 #ifndef coulombFrictionFvPatchVectorField_H
 #define coulombFrictionFvPatchVectorField_H
 
-#include "partialSlipFvPatchFields.H"
+#include "granularWallFvPatchVectorField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -130,33 +99,50 @@ namespace Foam
 
 class coulombFrictionFvPatchVectorField
 :
-    public partialSlipFvPatchVectorField
+    public granularWallFvPatchVectorField
 {
-    // Private data
+    // Private Data
 
-        //- Wall friction coefficient
-        scalar muW_;
+        //- The friction and the fields it needs, as given
+        struct frictionEntry
+        {
+            //- Wall friction coefficient
+            scalar muW = 0;
 
-        //- Given as a friction angle (for write())
-        bool asAngle_;
+            //- Given as a friction angle [deg] (for write())
+            bool asAngle = false;
+            scalar angle = 0;
 
-        //- The friction angle [deg] (if asAngle_)
-        scalar angle_;
+            //- Names of the pressure, density and viscosity fields
+            word pName = "p";
+            word rhoName = "rho";
+            word nuName = "nu";
 
-        //- Names of the pressure, density and viscosity fields
-        word pName_;
-        word rhoName_;
-        word nuName_;
+            frictionEntry() = default;
+
+            //- Read and check mu_w or wallFrictionAngle and the names
+            explicit frictionEntry(const dictionary& dict);
+
+            //- Write the entries as given
+            void write(Ostream& os) const;
+        };
+
+        frictionEntry friction_;
 
         //- Wall value less the tangential cell velocity on sliding faces,
         //  -(mu_w p/(mu_f deltaCoeffs)) t (zero elsewhere) [m/s]
         vectorField slipDeficit_;
 
 
-    // Private Member Functions
+protected:
 
-        //- Read mu_w or wallFrictionAngle (exactly one)
-        void readFriction(const dictionary& dict);
+    // Protected Member Functions
+
+        //- Write the friction entries
+        virtual void writeCoeffs(Ostream& os) const
+        {
+            friction_.write(os);
+        }
 
 
 public:
@@ -197,6 +183,13 @@ public:
             const coulombFrictionFvPatchVectorField&
         );
 
+        //- Construct as copy setting internal field reference
+        coulombFrictionFvPatchVectorField
+        (
+            const coulombFrictionFvPatchVectorField&,
+            const DimensionedField<vector, volMesh>&
+        );
+
         //- Construct and return a clone
         virtual tmp<fvPatchVectorField> clone() const
         {
@@ -205,13 +198,6 @@ public:
                 new coulombFrictionFvPatchVectorField(*this)
             );
         }
-
-        //- Construct as copy setting internal field reference
-        coulombFrictionFvPatchVectorField
-        (
-            const coulombFrictionFvPatchVectorField&,
-            const DimensionedField<vector, volMesh>&
-        );
 
         //- Construct and return a clone setting internal field reference
         virtual tmp<fvPatchVectorField> clone
@@ -231,7 +217,7 @@ public:
         //- The wall friction coefficient
         scalar muW() const
         {
-            return muW_;
+            return friction_.muW;
         }
 
         //- Decide stick, slide or free slip per face
@@ -252,9 +238,6 @@ public:
 
         //- Reverse map the given fvPatchField onto this fvPatchField
         virtual void rmap(const fvPatchVectorField&, const labelList&);
-
-        //- Write
-        virtual void write(Ostream&) const;
 };
 
 

@@ -22,16 +22,16 @@ License
 #include "volFields.H"
 #include "granularInput.H"
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Private Classes  * * * * * * * * * * * * * //
 
-void Foam::navierSlipFvPatchVectorField::readSlipLength
+Foam::navierSlipFvPatchVectorField::slipLengthEntry::slipLengthEntry
 (
     const dictionary& dict
 )
 {
     using namespace granularInput;
 
-    inDiameters_ =
+    inDiameters =
         !eitherKeyword
         (
             dict, "slipLength", "slipLengthInDiameters",
@@ -39,40 +39,61 @@ void Foam::navierSlipFvPatchVectorField::readSlipLength
             " (>= 0 or inf) with d [m] (> 0)"
         );
 
-    if (!inDiameters_)
+    if (!inDiameters)
     {
-        slipLength_ = getScalarInRangeOrInf
+        length = getScalarInRangeOrInf
         (
             dict, "slipLength", dimLength, interval::ge(0),
             "the navierSlip slip length [m], slipLength >= 0 or the word"
             " inf (full slip)"
         );
-        slipLengthInDiameters_ = 0;
-        d_ = 0;
-        fullSlip_ = !std::isfinite(slipLength_);
+        fullSlip = !std::isfinite(length);
     }
     else
     {
-        slipLengthInDiameters_ = getScalarInRangeOrInf
+        nDiameters = getScalarInRangeOrInf
         (
             dict, "slipLengthInDiameters", dimless, interval::ge(0),
             "the navierSlip slip length in grain diameters,"
             " slipLengthInDiameters >= 0 or the word inf (full slip)"
         );
-        d_ = getScalarInRange
+        d = getScalarInRange
         (
             dict, "d", dimLength, interval::gt(0),
             "the grain diameter d [m] of slipLengthInDiameters, d > 0"
         );
-        fullSlip_ = !std::isfinite(slipLengthInDiameters_);
-        slipLength_ = slipLengthInDiameters_*d_;
+        fullSlip = !std::isfinite(nDiameters);
+        length = nDiameters*d;
     }
 
-    // Full slip is held by the flag; the lengths are then written as inf
-    if (fullSlip_)
+    // Full slip is held by the flag (and written as inf)
+    if (fullSlip)
     {
-        slipLength_ = 0;
-        slipLengthInDiameters_ = 0;
+        length = 0;
+        nDiameters = 0;
+    }
+}
+
+
+void Foam::navierSlipFvPatchVectorField::slipLengthEntry::write
+(
+    Ostream& os
+) const
+{
+    const word key(inDiameters ? "slipLengthInDiameters" : "slipLength");
+
+    if (fullSlip)
+    {
+        os.writeEntry(key, word("inf"));
+    }
+    else
+    {
+        os.writeEntry(key, inDiameters ? nDiameters : length);
+    }
+
+    if (inDiameters)
+    {
+        os.writeEntry("d", d);
     }
 }
 
@@ -85,15 +106,9 @@ Foam::navierSlipFvPatchVectorField::navierSlipFvPatchVectorField
     const DimensionedField<vector, volMesh>& iF
 )
 :
-    partialSlipFvPatchVectorField(p, iF),
-    slipLength_(0),
-    fullSlip_(false),
-    inDiameters_(false),
-    slipLengthInDiameters_(0),
-    d_(0)
-{
-    refValue() = Zero;
-}
+    granularWallFvPatchVectorField(p, iF),
+    slip_()
+{}
 
 
 Foam::navierSlipFvPatchVectorField::navierSlipFvPatchVectorField
@@ -103,20 +118,9 @@ Foam::navierSlipFvPatchVectorField::navierSlipFvPatchVectorField
     const dictionary& dict
 )
 :
-    partialSlipFvPatchVectorField(p, iF),
-    slipLength_(0),
-    fullSlip_(false),
-    inDiameters_(false),
-    slipLengthInDiameters_(0),
-    d_(0)
+    granularWallFvPatchVectorField(p, iF, dict),
+    slip_(dict)
 {
-    patchType() = dict.lookupOrDefault<word>("patchType", word::null);
-
-    readSlipLength(dict);
-
-    // The wall velocity is tangential to the wall: refValue is zero
-    refValue() = Zero;
-
     // valueFraction from the slip length and the wall value from the cells
     evaluate();
 }
@@ -130,12 +134,8 @@ Foam::navierSlipFvPatchVectorField::navierSlipFvPatchVectorField
     const fvPatchFieldMapper& mapper
 )
 :
-    partialSlipFvPatchVectorField(ptf, p, iF, mapper),
-    slipLength_(ptf.slipLength_),
-    fullSlip_(ptf.fullSlip_),
-    inDiameters_(ptf.inDiameters_),
-    slipLengthInDiameters_(ptf.slipLengthInDiameters_),
-    d_(ptf.d_)
+    granularWallFvPatchVectorField(ptf, p, iF, mapper),
+    slip_(ptf.slip_)
 {}
 
 
@@ -144,12 +144,8 @@ Foam::navierSlipFvPatchVectorField::navierSlipFvPatchVectorField
     const navierSlipFvPatchVectorField& ptf
 )
 :
-    partialSlipFvPatchVectorField(ptf),
-    slipLength_(ptf.slipLength_),
-    fullSlip_(ptf.fullSlip_),
-    inDiameters_(ptf.inDiameters_),
-    slipLengthInDiameters_(ptf.slipLengthInDiameters_),
-    d_(ptf.d_)
+    granularWallFvPatchVectorField(ptf),
+    slip_(ptf.slip_)
 {}
 
 
@@ -159,12 +155,8 @@ Foam::navierSlipFvPatchVectorField::navierSlipFvPatchVectorField
     const DimensionedField<vector, volMesh>& iF
 )
 :
-    partialSlipFvPatchVectorField(ptf, iF),
-    slipLength_(ptf.slipLength_),
-    fullSlip_(ptf.fullSlip_),
-    inDiameters_(ptf.inDiameters_),
-    slipLengthInDiameters_(ptf.slipLengthInDiameters_),
-    d_(ptf.d_)
+    granularWallFvPatchVectorField(ptf, iF),
+    slip_(ptf.slip_)
 {}
 
 
@@ -180,48 +172,16 @@ void Foam::navierSlipFvPatchVectorField::updateCoeffs()
     // Recomputed every time: the mesh (and deltaCoeffs) may have changed
     scalarField& f = valueFraction();
 
-    if (fullSlip_)
+    if (slip_.fullSlip)
     {
         f = 0;
     }
     else
     {
-        f = 1.0/(1.0 + slipLength_*patch().deltaCoeffs());
+        f = 1.0/(1.0 + slip_.length*patch().deltaCoeffs());
     }
 
     partialSlipFvPatchVectorField::updateCoeffs();
-}
-
-
-void Foam::navierSlipFvPatchVectorField::write(Ostream& os) const
-{
-    fvPatchVectorField::write(os);
-
-    if (inDiameters_)
-    {
-        if (fullSlip_)
-        {
-            os.writeEntry("slipLengthInDiameters", word("inf"));
-        }
-        else
-        {
-            os.writeEntry("slipLengthInDiameters", slipLengthInDiameters_);
-        }
-        os.writeEntry("d", d_);
-    }
-    else
-    {
-        if (fullSlip_)
-        {
-            os.writeEntry("slipLength", word("inf"));
-        }
-        else
-        {
-            os.writeEntry("slipLength", slipLength_);
-        }
-    }
-
-    writeEntry("value", os);
 }
 
 

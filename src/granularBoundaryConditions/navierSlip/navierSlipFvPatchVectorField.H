@@ -22,40 +22,15 @@ Group
     grpWallBoundaryConditions
 
 Description
-    Navier slip velocity condition with a mesh-independent slip length.
+    Navier slip velocity condition with a mesh-independent slip length
+    lambda [m]: on the wall u . n = 0 and u_t,wall = lambda du_t/dn.
 
-    On the wall (outward unit normal n, tangential projector I - n n)
-
-        u . n    = 0
-        u_t,wall = lambda (du_t/dn)            (du/dn into the fluid)
-
-    with the slip length lambda [m] >= 0: lambda = 0 is no slip (adherence),
-    lambda -> inf is full slip. Discretised with the patch's deltaCoeffs
-    (1/delta, delta = wall-normal distance of the cell centre):
-
-        u_t,wall (1 + lambda/delta) = (lambda/delta) u_t,c
-
-        u_wall   = (1 - f) (I - n n) & u_c,   f = 1/(1 + lambda deltaCoeffs)
-
-    i.e. OpenFOAM's partialSlip whose valueFraction f is recomputed per face
-    in updateCoeffs() from the current deltaCoeffs (so moved or changed
-    meshes keep the same slip length). The normal component and the
-    tangential part are treated implicitly as in partialSlip
-    (snGradTransformDiag), so a linear velocity profile next to the wall
-    is represented exactly.
-
-    Relation to the thesis' partial slip (partialSlip, valueFraction = beta,
-    beta = 0 full slip, 1 adherence): beta corresponds to
-
-        lambda = delta (1 - beta)/beta,   beta = 1/(1 + lambda/delta)
-
-    so a fixed beta gives a slip length that scales with the wall cell size,
-    whereas navierSlip keeps lambda fixed when the mesh is refined.
-
-    The slip length is given either in metres (slipLength) or in grain
-    diameters (slipLengthInDiameters with the diameter d; lambda = n d).
-    The word inf (for either form) selects full slip (f = 0). See also
-    doc/wallSlip.md.
+    A partialSlip whose valueFraction f = 1/(1 + lambda deltaCoeffs) is
+    recomputed per face in updateCoeffs() from the current deltaCoeffs, so
+    refined, moved or changed meshes keep the same slip length (a fixed
+    partialSlip beta is the slip length delta (1 - beta)/beta, which scales
+    with the wall cell). lambda = 0 is no slip, the word inf full slip. The
+    discretisation and its relation to the thesis' beta: doc/wallSlip.md.
 
 Usage
     \table
@@ -66,11 +41,12 @@ Usage
         value      | wall value (re-evaluated from the cells)   | no       |
     \endtable
 
-    Exactly one of slipLength and slipLengthInDiameters must be given.
-    Negative, missing or unreadable entries stop with a FatalIOError naming
-    the keyword, the dictionary file and the allowed range.
+    Exactly one of slipLength and slipLengthInDiameters must be given; bad
+    input stops with a FatalIOError naming the keyword, the file and the
+    allowed range.
 
-    Example of the boundary condition specification:
+    Example of the boundary condition specification (with
+    libs ("libgranularBoundaryConditions.so") in the controlDict):
     \verbatim
     walls
     {
@@ -88,14 +64,9 @@ Usage
     }
     \endverbatim
 
-    Load the library in the controlDict:
-    \verbatim
-    libs ("libgranularBoundaryConditions.so");
-    \endverbatim
-
 See also
+    Foam::granularWallFvPatchVectorField
     Foam::partialSlipFvPatchField
-    Foam::transformFvPatchField
 
 SourceFiles
     navierSlipFvPatchVectorField.C
@@ -105,7 +76,7 @@ SourceFiles
 #ifndef navierSlipFvPatchVectorField_H
 #define navierSlipFvPatchVectorField_H
 
-#include "partialSlipFvPatchFields.H"
+#include "granularWallFvPatchVectorField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -118,30 +89,45 @@ namespace Foam
 
 class navierSlipFvPatchVectorField
 :
-    public partialSlipFvPatchVectorField
+    public granularWallFvPatchVectorField
 {
-    // Private data
+    // Private Data
 
-        //- Slip length [m] (meaningless if fullSlip_)
-        scalar slipLength_;
+        //- The slip length as given
+        struct slipLengthEntry
+        {
+            //- Slip length [m] (zero if fullSlip)
+            scalar length = 0;
 
-        //- Infinite slip length (full slip)
-        bool fullSlip_;
+            //- Infinite slip length (full slip)
+            bool fullSlip = false;
 
-        //- Slip length was given in diameters (for write())
-        bool inDiameters_;
+            //- Given in grain diameters: nDiameters and d (for write())
+            bool inDiameters = false;
+            scalar nDiameters = 0;
+            scalar d = 0;
 
-        //- Slip length in diameters (if inDiameters_)
-        scalar slipLengthInDiameters_;
+            slipLengthEntry() = default;
 
-        //- Grain diameter [m] (if inDiameters_)
-        scalar d_;
+            //- Read and check slipLength or slipLengthInDiameters and d
+            explicit slipLengthEntry(const dictionary& dict);
+
+            //- Write the entries as given
+            void write(Ostream& os) const;
+        };
+
+        slipLengthEntry slip_;
 
 
-    // Private Member Functions
+protected:
 
-        //- Read the slip length entries of the dictionary
-        void readSlipLength(const dictionary& dict);
+    // Protected Member Functions
+
+        //- Write the slip length entries
+        virtual void writeCoeffs(Ostream& os) const
+        {
+            slip_.write(os);
+        }
 
 
 public:
@@ -167,8 +153,7 @@ public:
             const dictionary&
         );
 
-        //- Construct by mapping given navierSlipFvPatchVectorField
-        //  onto a new patch
+        //- Construct by mapping onto a new patch
         navierSlipFvPatchVectorField
         (
             const navierSlipFvPatchVectorField&,
@@ -178,9 +163,13 @@ public:
         );
 
         //- Construct as copy
+        navierSlipFvPatchVectorField(const navierSlipFvPatchVectorField&);
+
+        //- Construct as copy setting internal field reference
         navierSlipFvPatchVectorField
         (
-            const navierSlipFvPatchVectorField&
+            const navierSlipFvPatchVectorField&,
+            const DimensionedField<vector, volMesh>&
         );
 
         //- Construct and return a clone
@@ -191,13 +180,6 @@ public:
                 new navierSlipFvPatchVectorField(*this)
             );
         }
-
-        //- Construct as copy setting internal field reference
-        navierSlipFvPatchVectorField
-        (
-            const navierSlipFvPatchVectorField&,
-            const DimensionedField<vector, volMesh>&
-        );
 
         //- Construct and return a clone setting internal field reference
         virtual tmp<fvPatchVectorField> clone
@@ -214,29 +196,20 @@ public:
 
     // Member Functions
 
-        // Access
+        //- Slip length [m] (VGREAT for full slip)
+        scalar slipLength() const
+        {
+            return slip_.fullSlip ? VGREAT : slip_.length;
+        }
 
-            //- Slip length [m] (VGREAT for full slip)
-            scalar slipLength() const
-            {
-                return fullSlip_ ? VGREAT : slipLength_;
-            }
+        //- True for an infinite slip length
+        bool fullSlip() const
+        {
+            return slip_.fullSlip;
+        }
 
-            //- True for an infinite slip length
-            bool fullSlip() const
-            {
-                return fullSlip_;
-            }
-
-
-        // Evaluation functions
-
-            //- Update valueFraction = 1/(1 + lambda deltaCoeffs) per face
-            virtual void updateCoeffs();
-
-
-        //- Write type, slip length entries and value
-        virtual void write(Ostream&) const;
+        //- Update valueFraction = 1/(1 + lambda deltaCoeffs) per face
+        virtual void updateCoeffs();
 };
 
 
