@@ -23,147 +23,36 @@ Group
 
 Description
     Observables of the granular flow in a rotating drum, measured in the
-    laboratory (fixed) frame although the fields live in the drum frame.
+    laboratory frame although the fields live in the drum frame (frame of
+    constant/rotatingFrameProperties, gravity of constant/g):
 
-    The frame is read from constant/rotatingFrameProperties (class
-    rotatingFrame: origin o, unit axis a, angle theta(t), rate Omega(t)).
-    With R = R(theta(t)) and r = x - o (drum frame):
+        x_lab = o + R(theta(t)) & (x - o)
+        u_lab = R(theta(t)) & (U + Omega a x (x - o))
 
-        x_lab = o + R & r
-        u_lab = R & (U + w x r),        w = Omega a
+    In every cell layer along the axis the free surface alpha = isoValue is
+    found on the segments between neighbouring cell centres, and the
+    least-squares line y = c + b s through the central part of the chord
+    (class lineFit) gives the dynamic angle
 
-    Lab basis (from the lab gravity vector g of constant/g):
+        theta = atan(b) sign(Omega)   [deg]
 
-        up  = -(g - (g.a) a)/|g - (g.a) a|      (against gravity)
-        e_h = up x a                            (horizontal, in the section)
-        s = (x_lab - o).e_h,  y = (x_lab - o).up,  z = (x_lab - o).a
+    Along the surface normal through the axis, U and alpha are sampled (by
+    default with the interpolation scheme cellGradient, class
+    interpolationCellGradient): the flowing-layer thickness h is the depth
+    below the local surface where the velocity down the slope vanishes,
+    u_mid the grains' velocity down the slope at the local surface. The
+    centre and the wall layer are written every execution (history), the
+    profiles at write times, and a JSON summary of the window statistics
+    over the last averageWindow revolutions (class windowStatistics).
 
-    Cell layers: the cells are grouped into layers along the axis by the z
-    of their centres (centres closer than 1e-6 D form one layer), or into
-    nLayers equal bins of z when nLayers > 0 (meshes that are not layered).
-    The centre layer is the one whose z is closest to 0 (the centre plane,
-    or the first cell layer of a half drum), the wall layer the one with
-    the largest z (the last layer before the end wall z = W/2).
-
-    Free surface (alpha = isoValue): for every internal face whose two cells
-    lie in the same layer and whose cell values of alpha bracket isoValue,
-    the crossing point on the segment between the two cell centres, by
-    linear interpolation of alpha (exact for an alpha linear in space; for
-    polyhedral meshes as for hexahedra; no iso-surface topology needed,
-    which is why this is preferred here to libsampling's isoSurface: every
-    layer gives its own 2D profile directly). The velocity at a crossing
-    point is interpolated with the same weight. Accuracy of the angle
-    (tests/observables): exact for an alpha linear across the surface;
-    0.01-0.05 deg for a surface two cells wide (as MULES keeps it); up to
-    0.7 deg for a surface sharper than one cell (one of the two values is
-    then clipped at 0 or 1).
-
-    Dynamic angle: in each layer, the least-squares line y = c + b s through
-    the surface points of the central part of the chord,
-    |s - s_c| <= fitFraction (s_max - s_min)/2, s_c = (s_min + s_max)/2;
-
-        theta_dyn = atan(b) sign(Omega)     [deg]   (sign(0) = 1)
-
-    so that the angle is positive for the bed lifted by the rotation. A
-    point with another one within outlierDistance (default 0.05 D) along
-    the chord and more than outlierDistance above it is not on the free
-    surface (air under the bed, e.g. dragged along a moving wall) and is
-    left out; points farther than outlierDistance from the line (drops,
-    bubbles) are rejected and the line fitted again, until none is.
-
-    Surface midpoint and normal line: the unit upward surface normal
-    n = (up - b e_h)/sqrt(1 + b^2) and tangent t = (e_h + b up)/sqrt(1+b^2);
-    the line through the axis along n meets the fitted surface at
-
-        P_s = o + c/sqrt(1 + b^2) n      (in the layer's plane z)
-
-    Along the normal line, at depths d_k = -dUp + k (dUp + dMax)/(nSamples-1)
-    below P_s, from dUp = 2 outlierDistance above the fitted line (the local
-    surface may lie above it) down to dMax = c/sqrt(1 + b^2) + D/2 (the far
-    wall), the frame point of each lab point is located in the mesh, U interpolated there with the
-    selected interpolation scheme and turned into u_lab. The default scheme
-    cellGradient takes the value of the cell c holding the point plus the
-    least-squares gradient (grad U)_c & (x - C_c): exact for fields linear
-    in space on any mesh, and, on meshes extruded along the axis (sampled at
-    the cell-centre z), free of the end-wall boundary values, which
-    cellPoint mixes into the layer next to the wall through its point values
-    (a no-slip wall then drags the wall-layer profile towards the rigid
-    rotation). Any interpolation scheme of OpenFOAM may be chosen instead.
-    The local free surface on the normal line, d_s: the crossing of
-    alpha = isoValue from the air above to the grains below that lies
-    nearest to P_s (linear between the two samples). Its height above the
-    fitted line, -d_s, is written to the profiles. Then:
-
-        h     = depth below the local surface where the velocity down the
-                slope, u_lab.t_down, first vanishes, linearly interpolated
-                between the two samples (or the surface and the sample) that
-                bracket it: the flowing-layer thickness (Felix et al. 2007);
-                h = 0 when the surface does not move down the slope (a bed
-                in rigid rotation whose surface passes through the axis)
-        u_s   = u_lab of the grains at the local surface: the velocity of
-                the top of the bed (the first sample below d_s with alpha >=
-                alphaBed, default 0.9) and of a sample below it, extrapolated
-                linearly to d_s (exact for a velocity linear in depth)
-        u_mid = u_s . t_down, the tangential surface velocity, positive
-                down the slope (t_down = -sign(b) t)
-        u_ax  = u_s . a, the axial surface velocity
-        |u|   = |u_s|, with the normal component (the former u_mid)
-
-    Taking the grains' velocity below d_s keeps the air's (spurious)
-    currents out of u_mid (in a 2D drum they changed its window mean by
-    25 % between the drum and the laboratory frame). Quantities that
-    cannot be measured (no surface, no sign change) are written as nan and
-    left out of the statistics.
-
-    Output (postProcessing/<name>/):
-    - <startTime>/drumObservables.dat: every execution (use executeControl
-      and executeInterval to choose how often, e.g. every N time steps):
-      time theta_centre theta_wall h_centre h_wall u_mid_centre u_mid_wall
-      u_abs_centre u_abs_wall u_axial_centre u_axial_wall
-      (theta in degrees, h in m, u in m/s)
-    - <time>/ at write times (writeControl, writeInterval):
-      - surface.xy: all free-surface points: layer, x y z (lab), u_lab, with
-        u_z = u_lab.a the axial velocity of the surface (axial flow map)
-      - surface_centre.xy, surface_wall.xy: the profiles s y of the two
-        layers (lab, relative to the axis), sorted by s
-      - profile_centre.xy, profile_wall.xy: along the normal line, d (depth
-        below the fitted line's P_s; the header gives the local surface
-        d_s), x y z (lab), u_lab (3), u_t, u_n, |u_lab|,
-        alpha, and I when the field inertialNumber exists (nan where
-        alpha < alphaBed: I is undefined in the air and the surface layer)
-      - zProfile.dat: per layer z, theta, h, u_mid, mean surface u_z
-    - summary (JSON), at every write and at the end: per history column,
-      over the last averageWindow revolutions (class windowStatistics):
-      the time-weighted mean and standard deviation ("mean", "std"), the
-      standard error of the mean from nBatches batch means ("stdErr"), the
-      drift over the window (the change of the batch means' fitted line
-      over half the window) with its standard error ("drift",
-      "driftStdErr") and "steady" (|drift| <= 2 driftStdErr); "steady" at
-      the top level: theta, h and u_mid at the centre and the wall are all
-      steady. Also the parameters D, W, AR, d_p, D/d_p, Omega, rpm,
-      Fr = Omega^2 (D/2)/|g|, beta (null when unknown). The log gives the
-      window means +- their standard errors at the end. (OpenFOAM's
-      timeControl calls end() only at an execute or write time: end a run
-      on a write time, or the summary is that of the last write.)
-
-    D: from the entry, or twice the largest distance of a mesh point from
-    the axis. W: from the entry, or from the extent of the mesh along the
-    axis (doubled when the mesh starts at z = 0: a half drum). d_p: from the
-    entry, or the entry d of a coefficient dictionary of the first phase of
-    constant/transportProperties. beta: from the entry, or the average
-    valueFraction of the partialSlip patches of U (not coulombFriction).
+    The method (layers, crossings, the fit, the normal line, the output
+    files, the window statistics, restarts, parallel runs) is described in
+    doc/drumObservables.md.
 
 Usage
-    In system/controlDict functions, or in the functions of a dictionary
-    for postProcess -dict DICT. For postProcess -func drumObservables copy
-    src/drumFunctionObjects/caseDicts/drumObservables (these entries) into
-    the case's system/ (postProcess looks there first). postProcess reads
-    the fields of each time itself; with -func, the fields need not be
-    listed (the function object reads alpha, U and I when they are not
-    registered). executeControl/executeInterval set how often the history
-    is sampled (e.g. every N time steps; timeControl also executes at
-    every write time), writeControl when the profiles and the summary are
-    written:
+    In system/controlDict functions, or for postProcess (-func
+    drumObservables with a copy of src/drumFunctionObjects/caseDicts/
+    drumObservables in system/; postProcess reads alpha, U and I itself):
     \verbatim
     drum
     {
@@ -215,14 +104,7 @@ Usage
     \endtable
 
     Any other value stops with a FatalIOError naming the keyword, the
-    dictionary and the allowed range. The averages are over the samples of
-    this run and, with readHistory (default), over the rows before its start
-    time in the drumObservables*.dat files of earlier runs of the same name
-    (a restart: the later file wins from its own start time on).
-
-    Parallel runs: the samples on the normal line and the surface points are
-    gathered from all processors; surface crossings across processor
-    boundaries are not used (a few points fewer on the profile).
+    dictionary and the allowed range.
 
 SourceFiles
     drumObservables.C
