@@ -37,6 +37,14 @@ ds.write_csv(rows, os.path.join(work, "rate", "sweep.csv"))
 PY
 }
 
+# reportOnTable WORK N_H R0 R1 RPM...: makeTable's table in WORK and the
+# report of it into doc.md (log.WORK)
+reportOnTable()
+{
+    makeTable "$@"
+    runLogged "log.$1" drumValidation --report-only --work "$1" --doc doc.md --plots plots
+}
+
 # expectInReport PATTERN MESSAGE: doc.md has a line matching PATTERN, or
 # it is shown and the test fails with MESSAGE
 expectInReport()
@@ -46,8 +54,7 @@ expectInReport()
 
 printf '# Validation\n\nkept before\n\n<!-- drumValidation begin -->\nold\n<!-- drumValidation end -->\n\nkept after\n' > doc.md
 
-makeTable good 0.37 1.05 1.20 2.5 5 10 15
-runLogged log.good drumValidation --report-only --work good --doc doc.md --plots plots
+reportOnTable good 0.37 1.05 1.20 2.5 5 10 15
 expectInReport "Omega^0.370 +- 0.000 (4 rates) | reproduced (within 0.05)" \
     "h_wall ~ Omega^0.37 was not found reproduced"
 expectInReport "Omega^0.650 +- 0.000 (3 rates) | reproduced" \
@@ -60,8 +67,7 @@ grep -q "^kept before$" doc.md && grep -q "^kept after$" doc.md && ! grep -q "^o
 [ -s plots/rate.png ] || fail "no plots/rate.png"
 echo "ok: exponents 0.37 and 0.65 reproduced, the section replaced, the plot written"
 
-makeTable bad 0.25 1.20 1.05 2.5 5 10 15
-runLogged log.bad drumValidation --report-only --work bad --doc doc.md --plots plots
+reportOnTable bad 0.25 1.20 1.05 2.5 5 10 15
 expectInReport "Omega^0.250 +- 0.000 (4 rates) | not reproduced" \
     "h_wall ~ Omega^0.25 was not found not reproduced"
 expectInReport "growth: not reproduced (falls by" \
@@ -70,14 +76,12 @@ echo "ok: exponent 0.25 and a falling ratio not reproduced"
 
 # h_centre below h_wall beyond the error bars: not reproduced, whatever the
 # growth
-makeTable below 0.37 0.90 0.95 2.5 5 10 15
-runLogged log.below drumValidation --report-only --work below --doc doc.md --plots plots
+reportOnTable below 0.37 0.90 0.95 2.5 5 10 15
 grep -q "above 1: not reproduced; growth: reproduced" doc.md \
     || { grep -F "h_centre > h_wall" doc.md; fail "h_centre/h_wall 0.90-0.95 was not found not reproduced"; }
 echo "ok: h_centre/h_wall below 1 not reproduced"
 
-makeTable two 0.37 1.05 1.20 5 10
-runLogged log.two drumValidation --report-only --work two --doc doc.md --plots plots
+reportOnTable two 0.37 1.05 1.20 5 10
 expectInReport "not decided (fewer than 3 rates)" \
     "two rates were not left undecided"
 echo "ok: two rates: not decided"
@@ -132,8 +136,7 @@ for t in range(12, 25, 2):
                          (0.0225, 1.04, 2e-3)):
             f.write("%g 32 0.04 %g %g\n" % (z, u, uz))
 PY
-makeTable flow 0.37 1.05 1.20 2.5 5 10 15
-runLogged log.flow drumValidation --report-only --work flow --doc doc.md --plots plots
+reportOnTable flow 0.37 1.05 1.20 2.5 5 10 15
 line=$(grep "decay length" doc.md) || { cat doc.md; fail "no (g) row"; }
 echo "$line"
 decay=$(echo "$line" | sed -n 's/.*decay length \([0-9.]*\) +-.*/\1/p')
