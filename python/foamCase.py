@@ -31,12 +31,14 @@ def set_entry(path, key, value):
 
 
 def scalar(case, dict_path, key):
+    """The entry as a number (the value of a dimensionedScalar)."""
     text = entry(case, dict_path, key)
     # a dimensionedScalar may be written as "name [dims] value"
     return float(text.split()[-1].rstrip(";"))
 
 
 def vector(case, dict_path, key):
+    """The entry as a vector [x, y, z] (its last parenthesised list)."""
     text = entry(case, dict_path, key)
     m = re.search(r"\(([^()]*)\)\s*$", text)
     if not m:

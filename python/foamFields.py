@@ -102,6 +102,7 @@ def _read_list_body(path):
 
 
 def read_points(path):
+    """The points of an ASCII polyMesh/points file, shape (n, 3)."""
     n, body = _read_list_body(path)
     nums = re.findall(r"[-+0-9.eE]+", body[: body.rindex(")")])
     pts = np.array(nums[: 3 * n], dtype=float).reshape(n, 3)
@@ -109,6 +110,7 @@ def read_points(path):
 
 
 def read_faces(path):
+    """The faces of an ASCII polyMesh/faces file: lists of point labels."""
     n, body = _read_list_body(path)
     faces = [list(map(int, f.split()))
              for f in re.findall(r"\d+\(([^()]*)\)", body)]
@@ -118,12 +120,15 @@ def read_faces(path):
 
 
 def read_labels(path):
+    """An ASCII label list (polyMesh/owner, neighbour) as an int array."""
     n, body = _read_list_body(path)
     nums = re.findall(r"-?\d+", body[: body.rindex(")")])
     return np.array(nums[:n], dtype=int)
 
 
 def read_poly_mesh(case):
+    """(points, faces, owner, neighbour) of the case's ASCII
+    constant/polyMesh."""
     d = os.path.join(case, "constant", "polyMesh")
     points = read_points(os.path.join(d, "points"))
     faces = read_faces(os.path.join(d, "faces"))

@@ -66,6 +66,8 @@ def snappy_background(R, W, n_across, layout="half", nz=4):
 
 
 def surface_feature_extract_dict(header=""):
+    """Text of surfaceFeatureExtractDict: the feature edges of drum.stl for
+    snappyHexMesh's explicit feature snapping."""
     return header + """// Feature edges of the drum surface (the circles where the wall meets the
 // end wall and the centre plane, the lifters' edges) for snappyHexMesh's
 // explicit feature snapping: constant/triSurface/drum.eMesh

@@ -28,6 +28,7 @@ CASE_OWN = {
 
 
 def same(a, b):
+    """Numbers equal as numbers (1e-08 and 1e-8), words as text."""
     try:
         return float(a) == float(b)
     except ValueError:
@@ -35,6 +36,7 @@ def same(a, b):
 
 
 def main(preset_dir, preset, case):
+    """Compare the preset's entries with the case's; the exit status."""
     checked, bad = 0, 0
     for name in ("fvSolution", "controlDict"):
         file = "%s.%s" % (name, preset)
