@@ -28,6 +28,7 @@ OBSERVABLES = ["theta_centre", "theta_wall", "h_centre", "h_wall",
 
 
 def fail(prog, msg):
+    """Exit with "<prog>: <msg>" (status 1)."""
     sys.exit(prog + ": " + msg)
 
 
@@ -51,11 +52,13 @@ def add_dir_options(ap, name):
 
 
 def require_environment(prog):
+    """Fail unless the project environment (etc/bashrc) is set."""
     if "WM_PROJECT_DIR" not in os.environ:
         fail(prog, "the project environment is not set: . etc/bashrc")
 
 
 def check_window(prog, t_from, end):
+    """Fail unless the averaging window 0 <= t_from < end."""
     if not (0 <= t_from < end):
         fail(prog, "--from = %g, --end-time = %g: allowed 0 <= from < "
              "end-time" % (t_from, end))
@@ -65,6 +68,7 @@ def check_window(prog, t_from, end):
 # Commands and cases
 
 def fail_command(prog, cmd, cwd, log):
+    """Fail naming the command, where it ran and its log."""
     fail(prog, "'%s' failed in %s (see %s)" % (" ".join(cmd), cwd, log))
 
 

@@ -259,6 +259,7 @@ class DrumMesh:
         self.plane_owner = np.array(po, dtype=int)
 
     def is_2d(self):
+        """Whether the mesh is one cell deep in z (every cell spans it)."""
         eps = 1e-6 * max(self.zhi - self.zlo, 1e-300)
         return bool(np.all(self.smin <= self.zlo + eps)
                     and np.all(self.smax >= self.zhi - eps))
