@@ -31,9 +31,61 @@ Description
 #include "IFstream.H"
 #include "mathematicalConstants.H"
 #include <algorithm>
+#include <initializer_list>
+#include <utility>
 #include <cstdlib>
 
 using namespace Foam::functionObjects::drumObservablesTools;
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- A value of a profile file, nan unless valid; name: written before it
+//  (nullptr: no name)
+struct namedValue
+{
+    const char* name;
+    bool valid;
+    Foam::scalar value;
+};
+
+//- Write the values, each after a space (and its name and a space)
+void writeValues
+(
+    Foam::Ostream& os,
+    std::initializer_list<namedValue> values
+)
+{
+    for (const namedValue& v : values)
+    {
+        os  << ' ';
+        if (v.name)
+        {
+            os  << v.name << ' ';
+        }
+        writeValue(os, v.valid, v.value);
+    }
+}
+
+//- Write the entries ,\n  "key": value of a JSON object (null for a value
+//  that is not finite)
+void writeJsonEntries
+(
+    Foam::Ostream& os,
+    std::initializer_list<std::pair<const char*, Foam::scalar>> entries
+)
+{
+    for (const auto& e : entries)
+    {
+        os  << "," << Foam::nl << "  \"" << e.first << "\": ";
+        writeJson(os, e.second);
+    }
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -225,18 +277,19 @@ void Foam::functionObjects::drumObservables::writeProfiles()
             os.precision(writePrecision_);
             os  << "# Profile along the normal through the axis, "
                 << names[j] << " layer z = " << layerZ_[l] << nl
-                << "# theta " ;
-            writeValue(os, res.valid, res.theta);
-            os  << " h ";
-            writeValue(os, res.hValid, res.h);
-            os  << " u_mid ";
-            writeValue(os, res.uValid, res.uMid);
-            os  << " u_abs ";
-            writeValue(os, res.uValid, res.uAbs);
-            os  << " u_axial ";
-            writeValue(os, res.uValid, res.uAxial);
-            os  << " d_surface ";
-            writeValue(os, res.surfaceValid, res.dSurface);
+                << '#';
+            writeValues
+            (
+                os,
+                {
+                    {"theta", res.valid, res.theta},
+                    {"h", res.hValid, res.h},
+                    {"u_mid", res.uValid, res.uMid},
+                    {"u_abs", res.uValid, res.uAbs},
+                    {"u_axial", res.uValid, res.uAxial},
+                    {"d_surface", res.surfaceValid, res.dSurface}
+                }
+            );
             os  << nl << "# d x y z u_x u_y u_z u_t u_n mag(u) alpha";
             if (res.I.size())
             {
@@ -269,14 +322,17 @@ void Foam::functionObjects::drumObservables::writeProfiles()
         forAll(results_, l)
         {
             const layerResult& res = results_[l];
-            os  << layerZ_[l] << ' ';
-            writeValue(os, res.valid, res.theta);
-            os  << ' ';
-            writeValue(os, res.hValid, res.h);
-            os  << ' ';
-            writeValue(os, res.uValid, res.uMid);
-            os  << ' ';
-            writeValue(os, res.valid, res.uzMean);
+            os  << layerZ_[l];
+            writeValues
+            (
+                os,
+                {
+                    {nullptr, res.valid, res.theta},
+                    {nullptr, res.hValid, res.h},
+                    {nullptr, res.uValid, res.uMid},
+                    {nullptr, res.valid, res.uzMean}
+                }
+            );
             os  << nl;
         }
     }
@@ -355,22 +411,28 @@ void Foam::functionObjects::drumObservables::writeSummary(const bool final)
 
     os  << "{" << nl
         << "  \"name\": \"" << name().c_str() << "\"," << nl
-        << "  \"D\": "; writeJson(os, D_);
-    os  << "," << nl << "  \"W\": "; writeJson(os, W_);
-    os  << "," << nl << "  \"AR\": "; writeJson(os, W_/D_);
-    os  << "," << nl << "  \"dp\": "; writeJson(os, dp > 0 ? dp : NaN);
-    os  << "," << nl << "  \"D_dp\": "; writeJson(os, dp > 0 ? D_/dp : NaN);
-    os  << "," << nl << "  \"Omega\": "; writeJson(os, Omega);
-    os  << "," << nl << "  \"rpm\": ";
-    writeJson(os, Omega*60/constant::mathematical::twoPi);
-    os  << "," << nl << "  \"g\": "; writeJson(os, mag(gLab_));
-    os  << "," << nl << "  \"Fr\": "; writeJson(os, Fr);
-    os  << "," << nl << "  \"beta\": "; writeJson(os, beta >= 0 ? beta : NaN);
-    os  << "," << nl << "  \"averageWindow\": "; writeJson(os, averageWindow_);
-    os  << "," << nl << "  \"windowStart\": "; writeJson(os, tStart);
-    os  << "," << nl << "  \"windowEnd\": "; writeJson(os, tEnd);
+        << "  \"D\": ";
+    writeJson(os, D_);
+    writeJsonEntries
+    (
+        os,
+        {
+            {"W", W_},
+            {"AR", W_/D_},
+            {"dp", dp > 0 ? dp : NaN},
+            {"D_dp", dp > 0 ? D_/dp : NaN},
+            {"Omega", Omega},
+            {"rpm", Omega*60/constant::mathematical::twoPi},
+            {"g", mag(gLab_)},
+            {"Fr", Fr},
+            {"beta", beta >= 0 ? beta : NaN},
+            {"averageWindow", averageWindow_},
+            {"windowStart", tStart},
+            {"windowEnd", tEnd}
+        }
+    );
     os  << "," << nl << "  \"windowSamples\": " << nWindow;
-    os  << "," << nl << "  \"revolutions\": "; writeJson(os, revEnd);
+    writeJsonEntries(os, {{"revolutions", revEnd}});
     os  << "," << nl << "  \"nBatches\": " << nBatches_;
     os  << "," << nl << "  \"steady\": " << (steady ? "true" : "false");
     for (label j = 0; j < nColumns; ++j)
