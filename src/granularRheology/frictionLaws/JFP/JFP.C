@@ -38,7 +38,6 @@ namespace frictionLaws
 Foam::frictionLaws::JFP::JFP(const dictionary& dict)
 :
     frictionLaw(dict),
-    mu_s_(0),
     mu_2_(0),
     I0_(1)
 {
@@ -60,48 +59,31 @@ Foam::scalar Foam::frictionLaws::JFP::mu(const scalar I) const
 
 Foam::wordList Foam::frictionLaws::JFP::keywords() const
 {
-    return wordList({"frictionLaw", "mu_s", "mu_2", "I0"});
+    wordList keys(frictionLaw::keywords());
+    keys.append(wordList({"mu_2", "I0"}));
+    return keys;
 }
 
 
 bool Foam::frictionLaws::JFP::read(const dictionary& dict)
 {
-    dict_ = dict;
-
     using namespace granularInput;
 
-    mu_s_ = getScalar
+    readStaticFriction
     (
-        dict, "mu_s", dimless,
-        "the static friction coefficient mu_s [-], 0 <= mu_s < mu_2"
+        dict, "the static friction coefficient mu_s [-], 0 <= mu_s < mu_2"
     );
-    mu_2_ = getScalar
+    mu_2_ = getScalarInRange
     (
-        dict, "mu_2", dimless,
-        "the limiting friction coefficient mu_2 [-], mu_2 > mu_s"
+        dict, "mu_2", dimless, interval::gt(mu_s_),
+        "the limiting friction coefficient mu_2 [-], mu_2 > mu_s >= 0"
+        " (mu_s = " + Foam::name(mu_s_) + ")"
     );
-    I0_ = getScalar
+    I0_ = getScalarInRange
     (
-        dict, "I0", dimless,
+        dict, "I0", dimless, interval::gt(0),
         "the inertial number scale I0 [-], I0 > 0"
     );
-
-    if (!(mu_s_ >= 0))
-    {
-        rangeError(dict, "mu_s", mu_s_, "mu_s >= 0 (and mu_2 > mu_s)");
-    }
-    if (!(mu_2_ > mu_s_))
-    {
-        rangeError
-        (
-            dict, "mu_2", mu_2_,
-            "mu_2 > mu_s >= 0 (mu_s = " + Foam::name(mu_s_) + ")"
-        );
-    }
-    if (!(I0_ > 0))
-    {
-        rangeError(dict, "I0", I0_, "I0 > 0");
-    }
 
     return true;
 }

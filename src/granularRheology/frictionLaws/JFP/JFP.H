@@ -71,9 +71,6 @@ class JFP
 {
     // Private Data
 
-        //- Static friction coefficient
-        scalar mu_s_;
-
         //- Limiting friction coefficient at large I
         scalar mu_2_;
 
@@ -102,7 +99,7 @@ public:
         //- mu_s + (mu_2 - mu_s) I/(I0 + I), I >= 0
         virtual scalar mu(const scalar I) const;
 
-        //- mu_s, mu_2, I0 (and frictionLaw)
+        //- mu_2, I0 and the common keywords
         virtual wordList keywords() const;
 
         //- Read and check mu_s, mu_2, I0
@@ -112,11 +109,6 @@ public:
         virtual void writeInfo(Ostream& os) const;
 
         // Access
-
-            scalar mu_s() const
-            {
-                return mu_s_;
-            }
 
             scalar mu_2() const
             {

@@ -18,6 +18,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "frictionLaw.H"
+#include "granularInput.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -32,8 +33,26 @@ namespace Foam
 
 Foam::frictionLaw::frictionLaw(const dictionary& dict)
 :
-    dict_(dict)
+    dict_(dict),
+    mu_s_(0)
 {}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+void Foam::frictionLaw::readStaticFriction
+(
+    const dictionary& dict,
+    const string& what
+)
+{
+    dict_ = dict;
+
+    mu_s_ = granularInput::getScalarInRange
+    (
+        dict, "mu_s", dimless, granularInput::interval::ge(0), what
+    );
+}
 
 
 // ************************************************************************* //

@@ -86,6 +86,9 @@ protected:
         //- The coefficient dictionary the law was read from
         dictionary dict_;
 
+        //- Static friction coefficient mu(0), common to the laws
+        scalar mu_s_;
+
 
     // Protected Member Functions
 
@@ -94,6 +97,10 @@ protected:
 
         //- No copy assignment
         void operator=(const frictionLaw&) = delete;
+
+        //- Keep dict and read mu_s from it (>= 0; what: its meaning and
+        //  range, for the error message); the start of every read()
+        void readStaticFriction(const dictionary& dict, const string& what);
 
 
 public:
@@ -145,8 +152,18 @@ public:
             return mu(0);
         }
 
-        //- The keywords the law reads (for the unused-entry check)
-        virtual wordList keywords() const = 0;
+        //- The static friction coefficient mu_s
+        scalar mu_s() const
+        {
+            return mu_s_;
+        }
+
+        //- The keywords the law reads (for the unused-entry check):
+        //  frictionLaw and mu_s, and the law's own
+        virtual wordList keywords() const
+        {
+            return wordList({"frictionLaw", "mu_s"});
+        }
 
         //- Re-read the coefficients from dict
         virtual bool read(const dictionary& dict) = 0;

@@ -38,7 +38,6 @@ namespace frictionLaws
 Foam::frictionLaws::linear::linear(const dictionary& dict)
 :
     frictionLaw(dict),
-    mu_s_(0),
     b_(0)
 {
     read(dict);
@@ -55,35 +54,23 @@ Foam::scalar Foam::frictionLaws::linear::mu(const scalar I) const
 
 Foam::wordList Foam::frictionLaws::linear::keywords() const
 {
-    return wordList({"frictionLaw", "mu_s", "b"});
+    wordList keys(frictionLaw::keywords());
+    keys.append("b");
+    return keys;
 }
 
 
 bool Foam::frictionLaws::linear::read(const dictionary& dict)
 {
-    dict_ = dict;
-
-    using namespace granularInput;
-
-    mu_s_ = getScalar
+    readStaticFriction
     (
-        dict, "mu_s", dimless,
-        "the static friction coefficient mu_s [-], mu_s >= 0"
+        dict, "the static friction coefficient mu_s [-], mu_s >= 0"
     );
-    b_ = getScalar
+    b_ = granularInput::getScalarInRange
     (
-        dict, "b", dimless,
+        dict, "b", dimless, granularInput::interval::ge(0),
         "the slope b of mu(I) = mu_s + b I [-], b >= 0"
     );
-
-    if (!(mu_s_ >= 0))
-    {
-        rangeError(dict, "mu_s", mu_s_, "mu_s >= 0");
-    }
-    if (!(b_ >= 0))
-    {
-        rangeError(dict, "b", b_, "b >= 0");
-    }
 
     return true;
 }

@@ -69,9 +69,6 @@ class linear
 {
     // Private Data
 
-        //- Static friction coefficient
-        scalar mu_s_;
-
         //- Slope of mu(I)
         scalar b_;
 
@@ -97,7 +94,7 @@ public:
         //- mu_s + b I, I >= 0
         virtual scalar mu(const scalar I) const;
 
-        //- mu_s, b (and frictionLaw)
+        //- b and the common keywords
         virtual wordList keywords() const;
 
         //- Read and check mu_s, b
@@ -107,11 +104,6 @@ public:
         virtual void writeInfo(Ostream& os) const;
 
         // Access
-
-            scalar mu_s() const
-            {
-                return mu_s_;
-            }
 
             scalar b() const
             {

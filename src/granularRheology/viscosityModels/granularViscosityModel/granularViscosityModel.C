@@ -75,42 +75,23 @@ void Foam::granularViscosityModel::readCommon()
 
     frictionLaw_ = frictionLaw::New(coeffs_);
 
-    d_ = getScalar
+    d_ = getScalarInRange
     (
-        coeffs_, "d", dimLength,
+        coeffs_, "d", dimLength, interval::gt(0),
         "the particle diameter d [m], d > 0"
     );
-    if (!(d_ > 0))
-    {
-        rangeError(coeffs_, "d", d_, "d > 0 (particle diameter, m)");
-    }
 
-    rhoP_ = getScalar
+    rhoP_ = getScalarInRange
     (
-        coeffs_, "rho_p", dimDensity,
+        coeffs_, "rho_p", dimDensity, interval::gt(0),
         "the particle density rho_p [kg/m3], rho_p > 0"
     );
-    if (!(rhoP_ > 0))
-    {
-        rangeError
-        (
-            coeffs_, "rho_p", rhoP_, "rho_p > 0 (particle density, kg/m3)"
-        );
-    }
 
-    nuMax_ = getScalarOrDefault
+    nuMax_ = getScalarInRangeOrDefault
     (
-        coeffs_, "nuMax", dimViscosity, nuMaxDefault_,
+        coeffs_, "nuMax", dimViscosity, nuMaxDefault_, interval::gt(0),
         "the cap nuMax of the granular kinematic viscosity [m2/s], nuMax > 0"
     );
-    if (!(nuMax_ > 0))
-    {
-        rangeError
-        (
-            coeffs_, "nuMax", nuMax_,
-            "nuMax > 0 (cap of the kinematic viscosity, m2/s)"
-        );
-    }
 
     pName_ = getWordOrDefault
     (
@@ -118,37 +99,21 @@ void Foam::granularViscosityModel::readCommon()
         "the name of the pressure field (a volScalarField in Pa)"
     );
 
-    rhoGrain_ = getScalar
+    rhoGrain_ = getScalarInRange
     (
-        viscosityProperties_, "rho", dimDensity,
+        viscosityProperties_, "rho", dimDensity, interval::gt(0),
         "the bulk density rho of the granular phase [kg/m3], rho > 0"
     );
-    if (!(rhoGrain_ > 0))
+
+    // Optional: -1 if absent, else checked against rho and rho_p
+    phiSolid_ = getScalarInRangeOrDefault
+    (
+        coeffs_, "phi", dimless, -1, interval::gtLe(0, 1),
+        "the solid fraction phi [-], 0 < phi <= 1"
+    );
+
+    if (phiSolid_ > 0)
     {
-        rangeError
-        (
-            viscosityProperties_, "rho", rhoGrain_,
-            "rho > 0 (bulk density of the granular phase, kg/m3)"
-        );
-    }
-
-    phiSolid_ = -1;
-
-    if (coeffs_.findEntry("phi", keyType::LITERAL))
-    {
-        phiSolid_ = getScalar
-        (
-            coeffs_, "phi", dimless,
-            "the solid fraction phi [-], 0 < phi <= 1"
-        );
-        if (!(phiSolid_ > 0 && phiSolid_ <= 1))
-        {
-            rangeError
-            (
-                coeffs_, "phi", phiSolid_, "0 < phi <= 1 (solid fraction)"
-            );
-        }
-
         const scalar rhoBulk = phiSolid_*rhoP_;
         const scalar relDiff = mag(rhoGrain_ - rhoBulk)/rhoBulk;
 
@@ -216,6 +181,34 @@ Foam::scalar Foam::granularViscosityModel::inertialNumberFromPressure
     const scalar sqrtP = sqrt(max(pGrain, scalar(0))/rhoP_);
 
     return min(d_*max(gammaDot, scalar(0))/max(sqrtP, ROOTVSMALL), VGREAT);
+}
+
+
+Foam::label Foam::granularViscosityModel::evaluateFields
+(
+    const scalarField& gammaDot,
+    const scalarField& p,
+    scalarField& I,
+    scalarField& mu,
+    scalarField& nu
+) const
+{
+    const scalar etaCap = etaMax();
+    label nCapped = 0;
+
+    forAll(nu, i)
+    {
+        scalar eta;
+        evaluate(gammaDot[i], p[i], I[i], mu[i], eta);
+        nu[i] = eta/rhoGrain_;
+
+        if (eta >= etaCap)
+        {
+            ++nCapped;
+        }
+    }
+
+    return nCapped;
 }
 
 
@@ -311,15 +304,25 @@ Foam::granularViscosityModel::granularViscosityModel
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::FixedList<Foam::scalar, 3> Foam::granularViscosityModel::IMuEta
+(
+    const scalar gammaDot,
+    const scalar p
+) const
+{
+    FixedList<scalar, 3> IMuEta;
+    evaluate(gammaDot, p, IMuEta[0], IMuEta[1], IMuEta[2]);
+    return IMuEta;
+}
+
+
 Foam::scalar Foam::granularViscosityModel::eta
 (
     const scalar gammaDot,
     const scalar p
 ) const
 {
-    scalar I, mu, eta;
-    evaluate(gammaDot, p, I, mu, eta);
-    return eta;
+    return IMuEta(gammaDot, p)[2];
 }
 
 
@@ -339,9 +342,7 @@ Foam::scalar Foam::granularViscosityModel::inertialNumber
     const scalar p
 ) const
 {
-    scalar I, mu, eta;
-    evaluate(gammaDot, p, I, mu, eta);
-    return I;
+    return IMuEta(gammaDot, p)[0];
 }
 
 
@@ -351,9 +352,7 @@ Foam::scalar Foam::granularViscosityModel::friction
     const scalar p
 ) const
 {
-    scalar I, mu, eta;
-    evaluate(gammaDot, p, I, mu, eta);
-    return mu;
+    return IMuEta(gammaDot, p)[1];
 }
 
 
@@ -397,49 +396,26 @@ void Foam::granularViscosityModel::correct()
     const tmp<volScalarField> tgammaDot(strainRate());
     const volScalarField& gammaDot = tgammaDot();
 
-    const scalar etaCap = etaMax();
-    label nCapped = 0;
+    // Cells, then boundary faces from the boundary values of gammaDot and p
+    const label nCapped = evaluateFields
+    (
+        gammaDot.primitiveField(),
+        p.primitiveField(),
+        I_.primitiveFieldRef(),
+        mu_.primitiveFieldRef(),
+        nu_.primitiveFieldRef()
+    );
 
-    // Cells
+    forAll(nu_.boundaryField(), patchi)
     {
-        const scalarField& gc = gammaDot.primitiveField();
-        const scalarField& pc = p.primitiveField();
-        scalarField& Ic = I_.primitiveFieldRef();
-        scalarField& muc = mu_.primitiveFieldRef();
-        scalarField& nuc = nu_.primitiveFieldRef();
-
-        forAll(nuc, celli)
-        {
-            scalar eta;
-            evaluate(gc[celli], pc[celli], Ic[celli], muc[celli], eta);
-            nuc[celli] = eta/rhoGrain_;
-
-            if (eta >= etaCap)
-            {
-                ++nCapped;
-            }
-        }
-    }
-
-    // Boundary faces: from the boundary values of gammaDot and p
-    volScalarField::Boundary& Ibf = I_.boundaryFieldRef();
-    volScalarField::Boundary& mubf = mu_.boundaryFieldRef();
-    volScalarField::Boundary& nubf = nu_.boundaryFieldRef();
-
-    forAll(nubf, patchi)
-    {
-        const scalarField& gp = gammaDot.boundaryField()[patchi];
-        const scalarField& pp = p.boundaryField()[patchi];
-        scalarField& Ip = Ibf[patchi];
-        scalarField& mup = mubf[patchi];
-        scalarField& nup = nubf[patchi];
-
-        forAll(nup, facei)
-        {
-            scalar eta;
-            evaluate(gp[facei], pp[facei], Ip[facei], mup[facei], eta);
-            nup[facei] = eta/rhoGrain_;
-        }
+        evaluateFields
+        (
+            gammaDot.boundaryField()[patchi],
+            p.boundaryField()[patchi],
+            I_.boundaryFieldRef()[patchi],
+            mu_.boundaryFieldRef()[patchi],
+            nu_.boundaryFieldRef()[patchi]
+        );
     }
 
     // Coupled patches (processor, cyclic): interpolated from the cells

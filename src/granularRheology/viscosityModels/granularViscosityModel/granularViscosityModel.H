@@ -20,50 +20,21 @@ Class
 
 Description
     Abstract base class of the mu(I) granular viscosity models (muI,
-    muIRegularised): an incompressible viscosityModel for the granular phase
-    of an interFoam-family solver (incompressibleTwoPhaseMixture), which
-    returns the kinematic viscosity
+    muIRegularised): an incompressible viscosityModel for the granular
+    phase of an interFoam-family solver, returning
 
-        nu_grain = eta_grain/rho_grain
+        nu_grain = eta_grain(gammaDot, p)/rho_grain
 
-    where rho_grain is the entry rho of the phase dictionary (the bulk density
-    of the granular phase, the density the mixture uses for the phase) and
-    eta_grain is the model's dynamic viscosity, a function of the strain rate
-    and the pressure
+    with rho_grain the phase's rho, gammaDot = sqrt(2) |symm(grad U)|,
+    I = d gammaDot/sqrt(p/rho_p) and mu(I) from a frictionLaw. A model
+    implements the per-point evaluate(gammaDot, p, I, mu, eta), which the
+    base applies to every cell and boundary face; it registers the fields
+    I, muI and nuGranular. Until the pressure field exists the model is at
+    rest (nu = nuMax). The method: doc/granularRheology.md.
 
-        gammaDot = sqrt(2) |symm(grad U)|            (viscosityModel::strainRate)
-        I        = d gammaDot/sqrt(p/rho_p)          (inertial number)
-        mu       = mu(I)                             (frictionLaw, default JFP)
-
-    The pressure is the volScalarField named by the entry p (default p, the
-    pressure in Pa, i.e. interFoam's p = p_rgh + rho gh), looked up in the
-    mesh's object registry at every correct(). It does not exist yet when
-    interFoam builds the mixture (before p): until it exists the model
-    stays at rest, nu = nuMax, I = 0, mu = mu(0) (logged once); interFoam
-    corrects the mixture again before the first momentum equation, by then p
-    exists.
-
-    Cells and boundary faces are evaluated by the same per-point function
-    evaluate(gammaDot, p, I, mu, eta) (from the cell values and the boundary
-    values of gammaDot and p); coupled patches are then re-evaluated from
-    the cell values (correctBoundaryConditions).
-
-    Registered fields (volScalarField, AUTO_WRITE, written at output times):
-    \table
-        Field       | Meaning                                   | Units
-        I           | inertial number I                         | -
-        muI         | friction coefficient mu(I)                | -
-        nuGranular  | granular kinematic viscosity nu_grain (the model's nu()) | m2/s
-    \endtable
-    Where the pressure the model uses is <= 0 (muI: p <= 0; muIRegularised's
-    p_reg is > 0) I is not defined (infinite): the field I then holds the
-    large finite value d gammaDot/1e-150 (at most 1e300), muI holds mu_2
-    (the limit), and the viscosity is zero there.
-    Only one phase of a mesh can use a granular model (the field names are
-    fixed); a second one stops with an error.
-
-    Entries common to the models (in the model's Coeffs dictionary, see
-    muI and muIRegularised for the full tables):
+Usage
+    Entries common to the models (in the model's Coeffs dictionary; see
+    muI and muIRegularised for an example):
     \table
         Property  | Description                            | Required | Default
         frictionLaw | friction law mu(I): JFP or linear    | no       | JFP
@@ -71,20 +42,14 @@ Description
         d         | particle diameter [m], > 0             | yes      |
         rho_p     | particle (material) density [kg/m3], > 0 | yes    |
         nuMax     | cap of nu_grain [m2/s], > 0            | no       | model's
-        phi       | solid fraction [-], 0 < phi <= 1; if given, the phase's
-                    rho must equal phi rho_p within 1%     | no       | -
+        phi       | solid fraction, 0 < phi <= 1: then rho = phi rho_p
+                    within 1%                              | no       |
         p         | name of the pressure field [Pa]        | no       | p
     \endtable
-    and in the phase dictionary: rho, the bulk density of the granular phase
-    [kg/m3], > 0 (read by the mixture too). Scalars are plain numbers in the
-    units above, or dimensioned ([dims] value) with exactly these dimensions.
-
-    Every entry is checked: a missing or non-numeric entry, a value out of
-    range, an unknown friction law, or a phi inconsistent with rho and rho_p
-    stops with a FatalIOError naming the keyword, the dictionary (file) and
-    the allowed range. Entries of the Coeffs dictionary that no model reads
-    are reported by a warning (a misspelt optional entry would otherwise
-    keep its default silently).
+    and in the phase dictionary rho, the bulk density of the granular
+    phase [kg/m3], > 0. Bad entries stop with a FatalIOError naming the
+    keyword, the file and the allowed range; unused entries of the Coeffs
+    dictionary are reported by a warning.
 
 SourceFiles
     granularViscosityModel.C
@@ -97,6 +62,7 @@ SourceFiles
 #include "viscosityModel.H"
 #include "frictionLaw.H"
 #include "volFields.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -137,6 +103,24 @@ class granularViscosityModel
 
         //- Set the rest state: I = 0, mu = mu(0), nu = nuMax
         void setRest();
+
+        //- evaluate() at one point: (I, mu, eta)
+        FixedList<scalar, 3> IMuEta
+        (
+            const scalar gammaDot,
+            const scalar p
+        ) const;
+
+        //- evaluate() on every point of the fields, nu = eta/rho_grain;
+        //  the number of points where the cap binds
+        label evaluateFields
+        (
+            const scalarField& gammaDot,
+            const scalarField& p,
+            scalarField& I,
+            scalarField& mu,
+            scalarField& nu
+        ) const;
 
 
 protected:

@@ -39,33 +39,17 @@ void Foam::viscosityModels::muIRegularised::readRegularisation()
 {
     using namespace granularInput;
 
-    lambdaEta_ = getScalarOrDefault
+    lambdaEta_ = getScalarInRangeOrDefault
     (
-        coeffs_, "lambda_eta", dimless/dimTime, 1e-3,
+        coeffs_, "lambda_eta", dimless/dimTime, 1e-3, interval::gt(0),
         "the strain-rate regularisation lambda_eta [1/s], lambda_eta > 0"
     );
-    if (!(lambdaEta_ > 0))
-    {
-        rangeError
-        (
-            coeffs_, "lambda_eta", lambdaEta_,
-            "lambda_eta > 0 (strain-rate regularisation, 1/s)"
-        );
-    }
 
-    lambdaP_ = getScalarOrDefault
+    lambdaP_ = getScalarInRangeOrDefault
     (
-        coeffs_, "lambda_p", dimPressure, 1e-3,
+        coeffs_, "lambda_p", dimPressure, 1e-3, interval::gt(0),
         "the pressure regularisation lambda_p [Pa], lambda_p > 0"
     );
-    if (!(lambdaP_ > 0))
-    {
-        rangeError
-        (
-            coeffs_, "lambda_p", lambdaP_,
-            "lambda_p > 0 (pressure regularisation, Pa)"
-        );
-    }
 
     checkUnused(wordList({"lambda_eta", "lambda_p"}));
     writeCommonInfo();
