@@ -310,49 +310,9 @@ Foam::FixedList<Foam::scalar, 3> Foam::granularViscosityModel::IMuEta
     const scalar p
 ) const
 {
-    FixedList<scalar, 3> IMuEta;
-    evaluate(gammaDot, p, IMuEta[0], IMuEta[1], IMuEta[2]);
-    return IMuEta;
-}
-
-
-Foam::scalar Foam::granularViscosityModel::eta
-(
-    const scalar gammaDot,
-    const scalar p
-) const
-{
-    return IMuEta(gammaDot, p)[2];
-}
-
-
-Foam::scalar Foam::granularViscosityModel::nuGrain
-(
-    const scalar gammaDot,
-    const scalar p
-) const
-{
-    return eta(gammaDot, p)/rhoGrain_;
-}
-
-
-Foam::scalar Foam::granularViscosityModel::inertialNumber
-(
-    const scalar gammaDot,
-    const scalar p
-) const
-{
-    return IMuEta(gammaDot, p)[0];
-}
-
-
-Foam::scalar Foam::granularViscosityModel::friction
-(
-    const scalar gammaDot,
-    const scalar p
-) const
-{
-    return IMuEta(gammaDot, p)[1];
+    FixedList<scalar, 3> values;
+    evaluate(gammaDot, p, values[0], values[1], values[2]);
+    return values;
 }
 
 

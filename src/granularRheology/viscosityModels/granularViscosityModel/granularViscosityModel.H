@@ -244,16 +244,28 @@ public:
             ) const = 0;
 
             //- Dynamic viscosity eta(gammaDot, p) [Pa s]
-            scalar eta(const scalar gammaDot, const scalar p) const;
+            scalar eta(const scalar gammaDot, const scalar p) const
+            {
+                return IMuEta(gammaDot, p)[2];
+            }
 
             //- Kinematic viscosity eta(gammaDot, p)/rho_grain [m2/s]
-            scalar nuGrain(const scalar gammaDot, const scalar p) const;
+            scalar nuGrain(const scalar gammaDot, const scalar p) const
+            {
+                return eta(gammaDot, p)/rhoGrain_;
+            }
 
             //- Inertial number I(gammaDot, p)
-            scalar inertialNumber(const scalar gammaDot, const scalar p) const;
+            scalar inertialNumber(const scalar gammaDot, const scalar p) const
+            {
+                return IMuEta(gammaDot, p)[0];
+            }
 
             //- Friction coefficient mu(I(gammaDot, p))
-            scalar friction(const scalar gammaDot, const scalar p) const;
+            scalar friction(const scalar gammaDot, const scalar p) const
+            {
+                return IMuEta(gammaDot, p)[1];
+            }
 
 
         // Access
