@@ -18,6 +18,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "freeSurfaceReference.H"
+#include "granularInput.H"
 #include "alphaCrossings.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -168,55 +169,27 @@ bool Foam::freeSurfaceReference::phaseMean
 }
 
 
-namespace Foam
-{
-    //- The entry key of dict as one of names, deflt when absent; any other
-    //  word stops with a FatalIOError naming the entry, the file and the
-    //  allowed words
-    template<class EnumType>
-    static EnumType readMode
-    (
-        const dictionary& dict,
-        const word& key,
-        const Enum<EnumType>& names,
-        const EnumType deflt,
-        const char* meaning
-    )
-    {
-        if (!dict.found(key))
-        {
-            return deflt;
-        }
-
-        const word value(dict.get<word>(key));
-
-        if (!names.found(value))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry '" << key << "' in " << dict.name() << " is '"
-                << value << "': " << meaning << ", allowed: "
-                << flatOutput(names.toc()) << " (default "
-                << names[deflt] << ")" << nl << exit(FatalIOError);
-        }
-
-        return names.get(value);
-    }
-}
-
-
 void Foam::freeSurfaceReference::read(const dictionary& pimpleDict)
 {
-    pressureMode_ = readMode
+    using granularInput::getWordInListOrDefault;
+
+    pressureMode_ = pressureModeNames.get
     (
-        pimpleDict, "pressureReference", pressureModeNames,
-        pressureMode::atmosphere,
-        "where p = 0 in a closed domain"
+        getWordInListOrDefault
+        (
+            pimpleDict, "pressureReference",
+            pressureModeNames[pressureMode::atmosphere],
+            pressureModeNames.toc(), "where p = 0 in a closed domain"
+        )
     );
-    potentialMode_ = readMode
+    potentialMode_ = potentialModeNames.get
     (
-        pimpleDict, "hydrostaticReference", potentialModeNames,
-        potentialMode::freeSurface,
-        "where gh = 0 in a closed domain"
+        getWordInListOrDefault
+        (
+            pimpleDict, "hydrostaticReference",
+            potentialModeNames[potentialMode::freeSurface],
+            potentialModeNames.toc(), "where gh = 0 in a closed domain"
+        )
     );
 }
 

@@ -88,6 +88,7 @@ Usage
 
 SourceFiles
     interfaceBuoyancy.C
+    interfaceBuoyancyCutLevel.C
 
 \*---------------------------------------------------------------------------*/
 

@@ -98,6 +98,8 @@ Usage
 
 SourceFiles
     rotatingFrame.C
+    rotatingFrameRead.C
+    rotatingFrameFields.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -164,13 +166,16 @@ class rotatingFrame
         //  beyond their range by their end values, i.e. clamped)
         scalar integrateRate(const scalar t1, const scalar t2) const;
 
-        //- Read a required vector entry, with a message naming it
-        static vector readVector
+        //- The potential gPotential.(C - origin) + 0.5 |w x (C - origin)|^2
+        //  on the centres C of a vol or surface field, named name
+        template<class GeoField, class CentreField>
+        tmp<GeoField> potentialField
         (
-            const dictionary& dict,
-            const word& key,
-            const char* meaning
-        );
+            const word& name,
+            const CentreField& C,
+            const scalar t,
+            const vector& gPotential
+        ) const;
 
         //- No copy construct
         rotatingFrame(const rotatingFrame&) = delete;
