@@ -50,14 +50,26 @@ int main(int argc, char *argv[])
         return std::make_pair(FatalError.throwing(), FatalIOError.throwing());
     };
 
-    checkTrue("no throwing before a trap", states() == std::make_pair(false, false));
+    checkTrue
+    (
+        "no throwing before a trap",
+        states() == std::make_pair(false, false)
+    );
 
     {
         const fatalErrorTrap trap;
-        checkTrue("both throw inside a trap", states() == std::make_pair(true, true));
+        checkTrue
+        (
+            "both throw inside a trap",
+            states() == std::make_pair(true, true)
+        );
         {
             const fatalErrorTrap inner;
-            checkTrue("both throw in a nested trap", states() == std::make_pair(true, true));
+            checkTrue
+            (
+                "both throw in a nested trap",
+                states() == std::make_pair(true, true)
+            );
         }
         checkTrue
         (
@@ -65,7 +77,11 @@ int main(int argc, char *argv[])
             states() == std::make_pair(true, true)
         );
     }
-    checkTrue("the trap restores both states", states() == std::make_pair(false, false));
+    checkTrue
+    (
+        "the trap restores both states",
+        states() == std::make_pair(false, false)
+    );
 
     checkFatalError
     (
@@ -79,10 +95,18 @@ int main(int argc, char *argv[])
     checkFatalIOError
     (
         "FatalIOError caught as an IOerror with its file",
-        [&]{ FatalIOErrorInFunction(dict) << "the second message" << exit(FatalIOError); },
+        [&]
+        {
+            FatalIOErrorInFunction(dict)
+                << "the second message" << exit(FatalIOError);
+        },
         {"the second message", "some/case/system/someDict"}
     );
-    checkTrue("states restored after caught errors", states() == std::make_pair(false, false));
+    checkTrue
+    (
+        "states restored after caught errors",
+        states() == std::make_pair(false, false)
+    );
 
     // An exception leaving the trap's scope: the destructor still restores
     bool caughtOutside = false;
@@ -93,9 +117,14 @@ int main(int argc, char *argv[])
     }
     catch (const Foam::error& err)
     {
-        caughtOutside = (err.message().find("leaves the scope") != std::string::npos);
+        caughtOutside =
+            (err.message().find("leaves the scope") != std::string::npos);
     }
-    checkTrue("an error thrown out of the trap's scope is caught outside", caughtOutside);
+    checkTrue
+    (
+        "an error thrown out of the trap's scope is caught outside",
+        caughtOutside
+    );
     checkTrue
     (
         "states restored when an exception leaves the scope",

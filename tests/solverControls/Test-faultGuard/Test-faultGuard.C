@@ -87,7 +87,13 @@ int main(int argc, char *argv[])
     }
     controlDict.remove("maxCoAbort");
     guard.read();
-    checkAbs("maxCoAbort removed: the default again", guard.maxCoAbort(), 100, 0);
+    checkAbs
+    (
+        "maxCoAbort removed: the default again",
+        guard.maxCoAbort(),
+        100,
+        0
+    );
 
     // Fields
     const auto io = [&](const word& name)
@@ -99,8 +105,18 @@ int main(int argc, char *argv[])
         );
     };
     volVectorField U(io("U"), mesh, dimensionedVector(dimVelocity, Zero));
-    volScalarField p_rgh(io("p_rgh"), mesh, dimensionedScalar("p", dimPressure, 0));
-    volScalarField alpha1(io("alpha.grains"), mesh, dimensionedScalar("a", dimless, 0.5));
+    volScalarField p_rgh
+    (
+        io("p_rgh"),
+        mesh,
+        dimensionedScalar("p", dimPressure, 0)
+    );
+    volScalarField alpha1
+    (
+        io("alpha.grains"),
+        mesh,
+        dimensionedScalar("a", dimless, 0.5)
+    );
     surfaceScalarField phi
     (
         io("phi"), mesh, dimensionedScalar("phi", dimVolume/dimTime, 0)
@@ -148,7 +164,13 @@ int main(int argc, char *argv[])
     const auto fluxFor = [&](const scalar Co) { return Co*V/(2*dt); };
 
     phi.primitiveFieldRef() = fluxFor(150);
-    checkRel("Courant number of a uniform flux", guard.courantNumber(phi), 150, 1e-12);
+    checkRel
+    (
+        "Courant number of a uniform flux",
+        guard.courantNumber(phi),
+        150,
+        1e-12
+    );
     checkFatalError
     (
         "Courant number 150 > maxCoAbort 100",

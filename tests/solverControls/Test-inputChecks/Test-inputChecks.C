@@ -176,11 +176,23 @@ int main(int argc, char *argv[])
     checkAbs("maxRatioDefault", couplingControl::maxRatioDefault, 1e4, 0);
     {
         couplingControl coupling(dictOf("", fvsName));
-        checkAbs("consistentMaxRatio absent: the default", coupling.maxRatio(), 1e4, 0);
+        checkAbs
+        (
+            "consistentMaxRatio absent: the default",
+            coupling.maxRatio(),
+            1e4,
+            0
+        );
         coupling.read(dictOf("consistentMaxRatio 100;", fvsName));
         checkAbs("consistentMaxRatio re-read", coupling.maxRatio(), 100, 0);
         coupling.read(dictOf("consistentMaxRatio 1;", fvsName));
-        checkAbs("consistentMaxRatio 1 (interFoam's coupling)", coupling.maxRatio(), 1, 0);
+        checkAbs
+        (
+            "consistentMaxRatio 1 (interFoam's coupling)",
+            coupling.maxRatio(),
+            1,
+            0
+        );
     }
     checkFatalIOError
     (

@@ -88,7 +88,11 @@ int main(int argc, char *argv[])
 
     progressReport progress(runTime, alpha1);
     checkTrue("intervalDefault = 10", progressReport::intervalDefault == 10);
-    checkTrue("progressInterval absent: the default 10", progress.interval() == 10);
+    checkTrue
+    (
+        "progressInterval absent: the default 10",
+        progress.interval() == 10
+    );
     checkRel
     (
         "volume of phase 1", progress.alpha1Volume(),
@@ -141,7 +145,8 @@ int main(int argc, char *argv[])
     dueStr<< dueSteps;
     checkTrue
     (
-        "progress lines due at the steps " + dueStr.str() + ", expected (3 6 9 10)",
+        "progress lines due at the steps " + dueStr.str()
+      + ", expected (3 6 9 10)",
         dueSteps == labelList({3, 6, 9, 10})
     );
 

@@ -68,12 +68,20 @@ int main(int argc, char *argv[])
     string expected;
     if (!args.readIfPresent("incomplete", expected))
     {
-        checkTrue("start directory " + runTime.timeName() + " has no problem", problems.empty());
+        checkTrue
+        (
+            "start directory " + runTime.timeName() + " has no problem",
+            problems.empty()
+        );
         checkNoError("check() passes", [&]{ startCheck.check(); });
         return summary("Test-startTimeCheck");
     }
 
-    checkTrue("start directory " + runTime.timeName() + " has problems", problems.size());
+    checkTrue
+    (
+        "start directory " + runTime.timeName() + " has problems",
+        problems.size()
+    );
 
     std::string texts(expected);
     size_t from = 0;
