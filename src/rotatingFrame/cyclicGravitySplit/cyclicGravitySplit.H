@@ -20,24 +20,12 @@ Class
 
 Description
     Splits gravity into the part a periodic p_rgh can carry and the part it
-    cannot.
-
-    With p_rgh = p - rho g.r the hydrostatic potential g.r must be periodic
-    wherever p_rgh is: along a translational cyclic direction e, g.r is not
-    (it grows by (g.e) L over a period L), so interFoam's p_rgh formulation
-    cannot represent the component of g along e (on a periodic incline the
-    layer stays at rest). The class finds the separation vectors of the
-    mesh's translational coupled patches (cyclic, cyclicAMI, their processor
-    versions in parallel), builds an orthonormal basis e_i of their span and
-    the projector P = sum_i e_i e_i, and splits
-
-        g = g_par + g_perp,      g_par = P & g,   g_perp = g - g_par
-
-    g_perp stays in the potential (gh = g_perp.(C - origin)); g_par is
-    applied as an explicit mixture body force rho g_par, in the face-flux
-    form rhof (g_par . Sf) rAUf of the pressure equation and in the momentum
-    predictor's reconstructed right-hand side (see the solver).
-    Rotational cyclics (no separation) are ignored.
+    cannot: g = g_perp + g_par, g_par = P & g with P the projector onto the
+    separation vectors of the mesh's translational coupled patches (cyclic,
+    cyclicAMI and their processor versions; rotational cyclics are
+    ignored). g_perp stays in the potential gh; g_par, along which g.r is
+    not periodic, is an explicit body force rho g_par (see the solver). The
+    method: doc/rotatingFrame.md section 2.
 
 Usage
     Nothing to set: constructed from the mesh.

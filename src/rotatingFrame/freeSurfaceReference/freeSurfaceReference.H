@@ -20,62 +20,18 @@ Class
 
 Description
     References of the pressure and of the hydrostatic potential in a closed
-    two-phase domain (a drum): the air (the atmosphere of the drum) and the
-    free surface, the alpha = 0.5 iso-surface, instead of a drum-fixed
-    point.
+    two-phase domain (a drum): the air and the free surface (the
+    alpha = 0.5 iso-surface) instead of a drum-fixed point.
 
-    Free-surface mean of a cell field f: the area-weighted mean of f at the
-    points where the alpha = 0.5 iso-surface crosses the lines between
-    neighbouring cell centres (internal, processor and cyclic faces; a
-    coupled face counts half on either side), alpha and f linear along that
-    line,
-
-        f_s  = f_P + w (f_N - f_P),  w = (0.5 - alpha_P)/(alpha_N - alpha_P),
-        <f>_s = sum |Sf| f_s / sum |Sf|,
-
-    taken twice: the second pass keeps the crossings within two standard
-    deviations of the first mean (a pocket of air trapped in the bed at the
-    wall, or a drop of grains in the air, lies far off the surface).
-
-    Air mean of f: the volume-weighted mean over the cells with
-    alpha < 0.01.
-
-    Both are global sums: the same in serial and in parallel, independent of
-    any reference cell.
-
-    pressureReference (closed domains only, i.e. p_rgh.needReference()):
-      atmosphere     after every pressure solve p and p_rgh are shifted so
-                     that the air's mean of p_rgh = p - rho gh is zero
-                     (gauge): with gh = 0 on the free surface that is the
-                     air's pressure carried to the surface along the air's
-                     own hydrostatic gradient (rho_air g D ~ 5 Pa in the
-                     thesis' drum). So p ~ 0 on the free surface and a granular
-                     rheology sees the load of the grains above, at any
-                     fill, wherever pRefPoint lies (pRefPoint then only
-                     fixes the level of the linear solve).
-      referenceCell  the thesis' and interFoam's: p = pRefValue in the cell
-                     of pRefPoint/pRefCell (the drum axis in the thesis).
-
-    hydrostaticReference (closed domains only):
-      freeSurface    gh and ghf are referenced to the potential on the free
-                     surface, ghRef = <phi>_s with phi = g.(x - origin)
-                     + 0.5 |w x (x - origin)|^2 (interFoam's hRef for the
-                     gravity-plus-centrifugal potential of the drum frame),
-                     re-evaluated once per time step as the surface moves.
-                     The buoyancy flux -ghf snGrad(rho) is then small where
-                     the density jumps, and so is the error of its
-                     discretisation where the surface cuts cells.
-      origin         the thesis' and the earlier default: gh = 0 on the
-                     axis (balanced only while the surface passes through
-                     it on cell faces).
-
-    In an open domain (p_rgh fixed on some boundary) both references are
-    those of the boundary conditions and the entries are not used (the
-    solver says so).
-
-    Without air or without a free surface in the domain (a filled drum) the
-    reference cell and the last ghRef (initially the origin) are used, with
-    a warning.
+    pressureReference atmosphere shifts p and p_rgh after every pressure
+    solve so that the air's mean of p_rgh is zero (p ~ 0 on the free
+    surface, whatever the fill and pRefPoint); referenceCell is interFoam's
+    p = pRefValue in a cell. hydrostaticReference freeSurface references gh
+    and ghf to the potential's mean on the free surface, re-evaluated every
+    time step; origin is gh = 0 on the axis. The means are global sums
+    (the same in serial and parallel). In an open domain the entries are
+    not used; without air or surface the reference cell and the last ghRef
+    stand, with a warning. The method: doc/rotatingFrame.md section 3.
 
 Usage
     system/fvSolution:

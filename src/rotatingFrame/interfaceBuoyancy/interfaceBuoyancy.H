@@ -19,59 +19,16 @@ Class
     Foam::interfaceBuoyancy
 
 Description
-    The face potential of the VoF buoyancy flux -ghfB snGrad(rho) |Sf|.
+    The face potential ghfB of the VoF buoyancy flux -ghfB snGrad(rho) |Sf|.
 
-    In the continuum the buoyancy -gh grad(rho) lives on the free surface,
-    where gh is the potential of the surface itself, gh_s:
-    -gh grad(rho) = -gh_s grad(rho). interFoam evaluates gh at the face
-    centres (ghfB = ghf), which differs from gh_s by g times the distance of
-    the face from the surface: a flux that is not a discrete gradient where
-    the surface cuts cells, and the air (rho_air/rho_grains = 7e-4) is
-    driven by it (metres per second in a drum at rest).
-
-    buoyancyPotential freeSurface evaluates it at the surface:
-      1. at every line between neighbouring cell centres that the
-         alpha = 0.5 surface crosses (internal, processor and cyclic faces),
-         gh_c = gh_P + w (gh_N - gh_P), w = (0.5 - alpha_P)/(alpha_N - alpha_P);
-      2. each cell next to a crossing takes the area-weighted mean of its
-         crossings' gh_c as its surface potential gh_s;
-      3. gh_s is carried nLayers cells further out on either side (each cell
-         the mean of its known neighbours), across processor boundaries;
-      4. the other cells keep their own gh (no surface near them: a drop of
-         grains in the air, pure phases where snGrad(rho) = 0);
-      5. ghfB = (gh_s,P + gh_s,N)/2 on the faces.
-
-    A flat surface at rest on an isoline of gh whose alpha profile is linear
-    in gh across the crossed lines (makeDrumCase --interface-width) has
-    gh_c = gh_surface on every crossing: ghfB is uniform where rho varies,
-    the buoyancy flux is the gradient of a constant times rho and p_rgh
-    balances it exactly. Where the surface tilts, gh_s follows it: the
-    buoyancy is the same force, taken at the surface.
-
-    buoyancyPotential cutLevel takes, in every interface cell
-    (1e-6 < alpha < 1 - 1e-6), the level of gh whose level surface cuts the
-    cell at its volume fraction: with gh at the mesh points and its gradient
-    G fitted to them (exact for a potential linear across the cell), the
-    volume where gh > level is the flux of max(gh - level, 0) G/|G|^2
-    through the cell's faces, triangulated about their point averages (the
-    decomposition of OpenFOAM's face areas and of makeDrumCase's exact
-    fill), and the level is found by bisection. (OpenFOAM's isoCutCell
-    triangulates warped faces differently and left a 3D polyhedral drum
-    off balance by 1e-4 m/s at the first step.) ghfB is that level on
-    faces next to an interface cell (the mean of the two when both are),
-    ghf elsewhere, and the solver references gh to the area-weighted mean
-    of the levels (hydrostaticReference freeSurface). A level surface then
-    has one potential, 0: the buoyancy flux vanishes and a drum at rest is
-    balanced to round-off wherever the surface cuts cells (2D and 3D,
-    O-grid and polyhedra, fills 0.2-0.8; tests/drumCase/restCutCells).
-    Verified at rest only: while rotating it made the air faster (the
-    solver warns).
-
-    buoyancyPotential faceCentre (the default) is interFoam's and the
-    thesis': ghfB = ghf. freeSurface is an option under test: it quiets the
-    air of a drum (at rest 3.6 times, rotating 15-20 %), but on the
-    Bagnold incline it raises the L2 error at coarse layers (10 cells
-    1.2e-2 -> 8.8e-2, 20 cells 2.9e-3 -> 4.1e-2; doc/pressureReference.md).
+    faceCentre (the default, interFoam's and the thesis'): ghfB = ghf.
+    freeSurface: the potential of the alpha = 0.5 surface itself, from the
+    crossings of the lines between cell centres, carried buoyancyLayers
+    cells out on either side. cutLevel: in each interface cell the level
+    of gh whose level surface cuts the cell at its volume fraction (a drum
+    at rest is then balanced to round-off wherever the surface cuts
+    cells; verified at rest only). The method and the measurements:
+    doc/rotatingFrame.md section 4.
 
 Usage
     system/fvSolution:

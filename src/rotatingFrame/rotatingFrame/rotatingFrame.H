@@ -20,56 +20,14 @@ Class
 
 Description
     A frame of reference rotating about a fixed axis (the frame of a
-    rotating drum), with a rotation rate that may vary in time.
-
-    Rotation vector, angle and its rate (a = unit axis, t = time):
-
-        w(t)      = Omega(t) a
-        theta(t)  = integral_0^t Omega(s) ds      (Function1::integrate)
-        dw/dt     = (dOmega/dt) a
-
-    theta is exact for a constant rate (Omega t) and for tables and
-    polynomials (their exact integrals; a table is extended beyond its time
-    range by its end values, OpenFOAM's default outOfBounds clamp; repeat
-    is refused). It is a function of t alone, so a run restarted at t0
-    continues from theta(t0). dOmega/dt is the central difference of
-    Omega(t) over +-1e-6 max(|t|, 1) s; zero for a constant rate.
-
-    Rotation by an angle phi about a (Rodrigues):
-
-        R(phi) = cos(phi) I + sin(phi) [a]x + (1 - cos(phi)) a a
-
-    Gravity seen from the frame: the lab vector rotated backwards,
-
-        g(t) = R(-theta(t)) & g_lab
-
-    Momentum sources in the frame (forces per unit volume, r = x - origin;
-    correction of the thesis' "+rho a": the centrifugal force points away
-    from the axis):
-
-        Coriolis      f_C  = -rho 2 w x U
-        centrifugal   f_cf = -rho w x (w x r) = rho grad(0.5 |w x r|^2)
-        Euler         f_E  = -rho (dw/dt) x r        (only if Omega varies)
-
-    The centrifugal force is a potential force: it is folded into the
-    hydrostatic potential of the p_rgh formulation (see calcGh)
-
-        gh  = g_p . (C  - origin) + 0.5 |w x (C  - origin)|^2
-        ghf = g_p . (Cf - origin) + 0.5 |w x (Cf - origin)|^2
-
-    (g_p: the part of g(t) kept in the potential, normally all of it) so that
-    the balanced face-flux form of interFoam's pressure equation balances it
-    exactly. Coriolis and Euler forces are explicit cell sources
-    (fictitiousForce).
-
-    Transforms to the laboratory frame (the frames coincide at t = 0):
-
-        x_lab = origin + R(theta) & (x - origin)
-        U_lab = R(theta) & (U + w x (x - origin))
-
-    When the rate is identically zero (a constant 0, or the Function1 type
-    zero) the frame is static (isStatic()): g(t) = g_lab and no fictitious
-    term is built or evaluated.
+    rotating drum), with a rotation rate that may vary in time: the
+    rotation w(t) = Omega(t) axis and its exact angle theta(t), gravity
+    seen from the frame g(t) = R(-theta(t)) & g_lab, the Coriolis and Euler
+    forces (explicit sources), the gravity-plus-centrifugal potential gh,
+    ghf of the p_rgh formulation, and the transforms to the laboratory
+    frame. A frame whose rate is identically zero is static (isStatic()):
+    g(t) = g_lab and no fictitious term is built. The method:
+    doc/rotatingFrame.md section 1.
 
 Usage
     constant/rotatingFrameProperties:
@@ -94,7 +52,8 @@ Usage
     \endtable
 
     Exactly one of omega and rpm; positive rates turn right-handed about the
-    axis. Any other input stops with a FatalIOError naming the keyword.
+    axis; a table is clamped beyond its range. Any other input stops with a
+    FatalIOError naming the keyword, the file and what is allowed.
 
 SourceFiles
     rotatingFrame.C
