@@ -29,11 +29,7 @@ runLogged base/log.blockMesh blockMesh -case base
 runLogged base/log.icoFoam icoFoam -case base
 echo "ok: control case with slipLength 1e-3 runs"
 
-for entry in "${cases[@]}"
-do
-    IFS='|' read -r name bottom keyword hint <<< "$entry"
-    expectBadBottom base "$name" "$bottom" "$keyword" "$hint"
-done
+expectBadBottoms base "${cases[@]}"
 
 echo "--- message for a negative slip length:"
 sed -n '/FOAM FATAL IO ERROR/,/FOAM exiting/p' negative/log.icoFoam

@@ -33,11 +33,7 @@ foamDictionary -entry endTime -set 0 base/system/controlDict > /dev/null
 runLogged base/log.icoFoam icoFoam -case base
 echo "ok: control case with wallFrictionAngle 17 is read"
 
-for entry in "${cases[@]}"
-do
-    IFS='|' read -r name bottom keyword hint <<< "$entry"
-    expectBadBottom base "$name" "$bottom" "$keyword" "$hint"
-done
+expectBadBottoms base "${cases[@]}"
 
 # A solver without p and nu fields: an error at the first time step
 rm -rf nofields && cp -r base nofields && rm -f nofields/log.icoFoam
