@@ -30,6 +30,7 @@
 # (1.48e-5 m2/s) at fill 0.3 must exceed 2.5 (measured 3.09 and 2.80) and
 # exceed 1 in the air body (measured 2.80), or the checks cannot tell.
 . "$RGIF_TESTS/testFunctions"
+. "$RGIF_TESTS/drumCase/drumCaseFunctions"
 
 n=40
 dx=$(awk -v n=$n 'BEGIN { printf "%.10g", 0.5/n }')
@@ -38,7 +39,7 @@ thetaStatic=$(awk 'BEGIN { printf "%.6f", atan2(0.364, 1)*180/3.14159265358979 }
 # run CASE FILL [extra fvSolution PIMPLE entries as KEY=VALUE ...]
 run()
 {
-    local case="$1" fill="$2" kv
+    local case="$1" fill="$2"
     shift 2
     # maxDeltaT 1e-3 s, the step of the measurements above: with a cap of
     # 4e-3 s the first avalanche comes later and t = 3 s falls into it
@@ -47,13 +48,7 @@ run()
     runLogged "log.make.$case" makeDrumCase --2d --rpm 5 --fill "$fill" \
         --n-across $n --max-delta-t 1e-3 --end-time 3 --write-interval 3 \
         ${MAKE_OPTIONS:-} "$case"
-    for kv in "$@"
-    do
-        foamDictionary -entry "PIMPLE/${kv%%=*}" -set "${kv#*=}" \
-            "$case/system/fvSolution" > /dev/null
-    done
-    (cd "$case" && runLogged log.rotatingGranularInterFoam rotatingGranularInterFoam)
-    grep -q "^End" "$case/log.rotatingGranularInterFoam" || fail "$case did not finish"
+    runSolver "$case" "${@/#/fvSolution/PIMPLE/}"
     python3 "$RGIF_TESTS/drumCase/checkAnyFill.py" "$case" 3 "$dx" 1 9.81 0.5 \
         > "$case/checks"
 }

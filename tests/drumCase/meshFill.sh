@@ -7,22 +7,14 @@
 # half-drum O-grids (fills 0.5 and 0.3 so that the surface cuts cells),
 # the polyhedral 3D half drum, the full-width drum, the Cartesian 2D drum.
 . "$RGIF_TESTS/testFunctions"
+. "$RGIF_TESTS/drumCase/drumCaseFunctions"
 
 checkCase()
 {
     local name="$1" fill="$2" length="$3"
     shift 3
     runLogged log.$name makeDrumCase --n-across 20 --fill "$fill" "$@" $name
-    (cd $name && checkMesh > log.checkMesh.test 2>&1) || fail "$name: checkMesh failed"
-    grep -q "Mesh OK." $name/log.checkMesh.test || fail "$name: checkMesh does not report 'Mesh OK.'"
-    if grep -q '\*\*\*' $name/log.checkMesh.test
-    then
-        grep '\*\*\*' $name/log.checkMesh.test
-        fail "$name: checkMesh reports failed checks"
-    fi
-    echo "$name: $(grep -m1 'non-orthogonality Max' $name/log.checkMesh.test | xargs), $(grep -m1 'Max skewness' $name/log.checkMesh.test | xargs)"
-    (cd $name && postProcess -func writeCellVolumes -time 0 > log.writeCellVolumes 2>&1) \
-        || fail "$name: writeCellVolumes failed"
+    checkMeshClean $name
     python3 - "$name" "$fill" "$length" > $name.fill <<'PY'
 import sys, math
 sys.path.insert(0, __import__("os").environ["RGIF_TESTS"])

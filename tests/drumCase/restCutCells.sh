@@ -26,6 +26,7 @@
 #     (the growing mode, ~1 m/s).
 # And a rotating drum, or one whose wall moves, with cutLevel warns.
 . "$RGIF_TESTS/testFunctions"
+. "$RGIF_TESTS/drumCase/drumCaseFunctions"
 
 limit=1e-6
 controlMin=1e-2
@@ -34,19 +35,13 @@ controlMin=1e-2
 # prints max |U| over the run
 run()
 {
-    local case="$1" opts=() kv
+    local case="$1" opts=()
     shift
     while [ $# -gt 0 ] && [ "$1" != -- ]; do opts+=("$1"); shift; done
     [ "${1:-}" = -- ] && shift
     runLogged "log.make.$case" makeDrumCase --rpm 0 --write-interval 1 \
         "${opts[@]}" "$case"
-    for kv in "$@"
-    do
-        foamDictionary -entry "${kv%%=*}" -set "${kv#*=}" \
-            "$case/system/${kv%%/*}" > /dev/null
-    done
-    (cd "$case" && runLogged log.rotatingGranularInterFoam rotatingGranularInterFoam)
-    grep -q "^End" "$case/log.rotatingGranularInterFoam" || fail "$case did not finish"
+    runSolver "$case" "$@"
     awk '!/^#/ && NF {if ($7 + 0 > m) m = $7 + 0} END {printf "%.6g", m}' \
         "$case/postProcessing/UMax/0/fieldMinMax.dat"
 }

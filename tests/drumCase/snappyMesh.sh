@@ -15,6 +15,7 @@
 # options must be refused naming the option.
 #------------------------------------------------------------------------------
 . "$RGIF_TESTS/testFunctions"
+. "$RGIF_TESTS/drumCase/drumCaseFunctions"
 
 checkSnappy()
 {
@@ -24,15 +25,7 @@ checkSnappy()
     grep "mesh:" log.$name
     local stl=$name/constant/triSurface/drum.stl
     [ -f $stl ] || fail "$name: no $stl"
-    (cd $name && checkMesh > log.checkMesh.test 2>&1) || fail "$name: checkMesh failed"
-    grep -q "Mesh OK." $name/log.checkMesh.test || fail "$name: checkMesh does not report 'Mesh OK.'"
-    if grep -q '\*\*\*' $name/log.checkMesh.test
-    then
-        grep '\*\*\*' $name/log.checkMesh.test
-        fail "$name: checkMesh reports failed checks"
-    fi
-    (cd $name && postProcess -func writeCellVolumes -time 0 > log.writeCellVolumes 2>&1) \
-        || fail "$name: writeCellVolumes failed"
+    checkMeshClean $name
     python3 - "$name" "$z0" "$z1" > $name.check <<'PY'
 import sys, re
 import numpy as np
