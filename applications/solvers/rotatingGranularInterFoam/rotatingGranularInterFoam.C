@@ -86,6 +86,7 @@ Usage
 #include "fvCFD.H"
 #include "CMULES.H"
 #include "EulerDdtScheme.H"
+#include "localEulerDdtScheme.H"
 #include "CrankNicolsonDdtScheme.H"
 #include "subCycle.H"
 #include "leanTwoPhaseMixture.H"
@@ -124,6 +125,7 @@ int main(int argc, char *argv[])
     // phase names, wall slip in range; a numerical-fault guard every step
     #include "checkStartTime.H"
     #include "createMesh.H"
+    #include "createLTS.H"
     #include "initContinuityErrs.H"
     #include "createControl.H"
     #include "createTimeControls.H"
@@ -181,7 +183,10 @@ int main(int argc, char *argv[])
             #include "alphaControls.H"
             #include "alphaEqnSubCycle.H"
 
-            mixture.correct();
+            // The viscosities, once per outer corrector where interFoam
+            // calls mixture.correct(): in alphaEqn.H correct() is the
+            // interface only, the mu(I) viscosity being costly
+            mixture.correctViscosity();
 
             if (pimple.frozenFlow())
             {

@@ -193,20 +193,15 @@ Foam::leanInterfaceProperties::nearInterface() const
 }
 
 
-void Foam::leanInterfaceProperties::correctNormal()
-{
-    if (!full_.valid())
-    {
-        calcNHatf();
-    }
-}
-
-
 void Foam::leanInterfaceProperties::correct()
 {
     if (full_.valid())
     {
         full_->correct();
+    }
+    else
+    {
+        calcNHatf();
     }
 }
 

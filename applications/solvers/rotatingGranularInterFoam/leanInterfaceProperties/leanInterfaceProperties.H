@@ -34,9 +34,9 @@ Description
     - Surface tension active (sigma a non-zero number, a surfaceTensionModel
       dictionary, or alphaContactAngle conditions on alpha1): OpenFOAM's
       interfaceProperties does everything (nHatf, contact angle, K, force).
-    - sigma = 0 (the granular cases): only nHatf is computed, and only when
-      the alpha equation is about to use it (correctNormal); no curvature,
-      no force.
+    - sigma = 0 (the granular cases): only nHatf is computed (at
+      construction and by correct(), after each alpha update); no
+      curvature, no force.
 
     Either way nHatf equals OpenFOAM's (no contact-angle patches in the
     second case), so the results equal interFoam's.
@@ -146,7 +146,8 @@ public:
         //- Compression coefficient
         scalar cAlpha() const;
 
-        //- Face unit-normal flux (as of the last correctNormal)
+        //- Face unit-normal flux (of alpha1 as of the construction or the
+        //  last correct())
         const surfaceScalarField& nHatf() const;
 
         //- Surface tension force per unit area on the faces (only with
@@ -156,14 +157,9 @@ public:
         //- Indicator of the interface: 1 where 0.01 <= alpha1 <= 0.99
         tmp<volScalarField> nearInterface() const;
 
-        //- Before the alpha equation uses nHatf: update it for the current
-        //  alpha1 (sigma = 0; with surface tension correct() keeps it
-        //  current, as in interFoam)
-        void correctNormal();
-
         //- After each update of alpha1, where interFoam corrects its
-        //  interfaceProperties: nHatf, contact angles and curvature (with
-        //  surface tension; nothing with sigma = 0)
+        //  interfaceProperties: nHatf (and, with surface tension, the
+        //  contact angles and the curvature)
         void correct();
 
         //- Re-read cAlpha (and sigma with surface tension)

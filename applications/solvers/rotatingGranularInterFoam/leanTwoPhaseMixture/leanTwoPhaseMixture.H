@@ -24,15 +24,15 @@ Description
     arithmetic mixture viscosity with alpha1 limited to [0, 1]) with the
     interface properties of leanInterfaceProperties.
 
-    interFoam's immiscibleIncompressibleTwoPhaseMixture evaluates the
-    viscosity models and the interface curvature after every alpha update;
-    here
-    - correct() (once per outer corrector, before the momentum equation):
-      viscosity, and the curvature if surface tension is on;
-    - correctInterface() (after each alpha update, inside the alpha
-      equation): the interface only, nothing when sigma = 0;
-    - correctNormal() (before the alpha equation uses nHatf): nHatf when
-      sigma = 0.
+    interFoam's immiscibleIncompressibleTwoPhaseMixture::correct() evaluates
+    the viscosity models and the interface after every alpha update, which
+    a mu(I) viscosity makes costly; here
+    - correct() (called by interFoam's alphaEqn.H after each alpha
+      update): the interface only, nHatf of the current alpha1 (with
+      surface tension also the contact angles and the curvature);
+    - correctViscosity() (once per outer corrector, before the momentum
+      equation): the phases' viscosities, and with surface tension the
+      interface once more, as interFoam's mixture.correct() there does.
 
 Usage
     constant/transportProperties, e.g.
@@ -93,17 +93,23 @@ public:
 
     // Member Functions
 
-        //- Viscosity, and the curvature if surface tension is on
+        //- The interface after an alpha update (not the viscosity)
         virtual void correct()
         {
-            incompressibleTwoPhaseMixture::correct();
             leanInterfaceProperties::correct();
         }
 
-        //- The interface after an alpha update
-        void correctInterface()
+        //- The phases' viscosities; with surface tension the interface
+        //  too (a contact angle moves alpha1's wall values at every pass,
+        //  so interFoam's second pass there is kept)
+        void correctViscosity()
         {
-            leanInterfaceProperties::correct();
+            incompressibleTwoPhaseMixture::correct();
+
+            if (surfaceTension())
+            {
+                leanInterfaceProperties::correct();
+            }
         }
 
         //- Re-read transportProperties (when modified)
