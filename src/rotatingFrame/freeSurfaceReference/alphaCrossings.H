@@ -13,6 +13,8 @@ Description
 
     visit(P, N, magSf, f_c): N is the neighbour cell, or -1 on a coupled
     patch (the other side is visited by its own processor or patch half).
+    forAllCoupledNeighbours visits the coupled faces with the other side's
+    values of two cell fields.
     Used by freeSurfaceReference and interfaceBuoyancy.
 
 SourceFiles
@@ -29,6 +31,40 @@ SourceFiles
 
 namespace Foam
 {
+
+//- Visits every face of the coupled (processor, cyclic) patches with the
+//  values of the cell fields a and b on the other side:
+//  visit(patchi, i, celli, aN, bN), celli the face's own cell
+template<class Visitor>
+void forAllCoupledNeighbours
+(
+    const volScalarField& a,
+    const volScalarField& b,
+    Visitor visit
+)
+{
+    const fvMesh& mesh = a.mesh();
+
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& pp = mesh.boundary()[patchi];
+
+        if (!pp.coupled())
+        {
+            continue;
+        }
+
+        const scalarField aN(a.boundaryField()[patchi].patchNeighbourField());
+        const scalarField bN(b.boundaryField()[patchi].patchNeighbourField());
+        const labelUList& faceCells = pp.faceCells();
+
+        forAll(pp, i)
+        {
+            visit(patchi, i, faceCells[i], aN[i], bN[i]);
+        }
+    }
+}
+
 
 template<class Visitor>
 void forAllAlphaCrossings
@@ -61,34 +97,23 @@ void forAllAlphaCrossings
         }
     }
 
-    forAll(mesh.boundary(), patchi)
-    {
-        const fvPatch& pp = mesh.boundary()[patchi];
-
-        if (!pp.coupled())
+    forAllCoupledNeighbours
+    (
+        alpha, f,
+        [&](label patchi, label i, label P, scalar aN, scalar fN)
         {
-            continue;
-        }
+            const scalar aP = alpha[P];
 
-        const scalarField aP(alpha.boundaryField()[patchi].patchInternalField());
-        const scalarField aN(alpha.boundaryField()[patchi].patchNeighbourField());
-        const scalarField fP(f.boundaryField()[patchi].patchInternalField());
-        const scalarField fN(f.boundaryField()[patchi].patchNeighbourField());
-        const labelUList& faceCells = pp.faceCells();
-        const scalarField& pMagSf = pp.magSf();
-
-        forAll(pp, i)
-        {
-            if ((aP[i] - iso)*(aN[i] - iso) < 0)
+            if ((aP - iso)*(aN - iso) < 0)
             {
                 visit
                 (
-                    faceCells[i], label(-1), pMagSf[i],
-                    fP[i] + (iso - aP[i])/(aN[i] - aP[i])*(fN[i] - fP[i])
+                    P, label(-1), mesh.boundary()[patchi].magSf()[i],
+                    f[P] + (iso - aP)/(aN - aP)*(fN - f[P])
                 );
             }
         }
-    }
+    );
 }
 
 } // End namespace Foam

@@ -162,28 +162,18 @@ Foam::tmp<Foam::volScalarField> Foam::interfaceBuoyancy::surfacePotential
             }
         }
 
-        forAll(mesh.boundary(), patchi)
-        {
-            const fvPatch& pp = mesh.boundary()[patchi];
-
-            if (!pp.coupled())
+        forAllCoupledNeighbours
+        (
+            known, ghs,
+            [&](label, label, label P, scalar knownN, scalar ghsN)
             {
-                continue;
-            }
-
-            const scalarField kN(known.boundaryField()[patchi].patchNeighbourField());
-            const scalarField gN(ghs.boundaryField()[patchi].patchNeighbourField());
-            const labelUList& faceCells = pp.faceCells();
-
-            forAll(pp, i)
-            {
-                if (kN[i] > 0.5 && knownI[faceCells[i]] < 0.5)
+                if (knownN > 0.5 && knownI[P] < 0.5)
                 {
-                    sumGh[faceCells[i]] += gN[i];
-                    count[faceCells[i]] += 1;
+                    sumGh[P] += ghsN;
+                    count[P] += 1;
                 }
             }
-        }
+        );
 
         forAll(ghsI, celli)
         {

@@ -19,6 +19,7 @@ License
 
 #include "interfaceBuoyancy.H"
 #include "zeroGradientFvPatchFields.H"
+#include "alphaCrossings.H"
 
 // * * * * * * * * * * * * * * Local Functions  * * * * * * * * * * * * * * //
 
@@ -311,24 +312,16 @@ Foam::tmp<Foam::surfaceScalarField> Foam::interfaceBuoyancy::cutLevelGhfB
         );
     }
 
-    forAll(mesh.boundary(), patchi)
-    {
-        const fvPatch& pp = mesh.boundary()[patchi];
-        if (!pp.coupled())
+    surfaceScalarField::Boundary& ghfBbf = ghfB.boundaryFieldRef();
+    forAllCoupledNeighbours
+    (
+        isCut, level,
+        [&](label patchi, label i, label P, scalar cN, scalar lN)
         {
-            continue;
+            scalar& g = ghfBbf[patchi][i];
+            g = faceLevel(isCut[P], level[P], cN, lN, g);
         }
-        const scalarField cN(isCut.boundaryField()[patchi].patchNeighbourField());
-        const scalarField lN(level.boundaryField()[patchi].patchNeighbourField());
-        const labelUList& faceCells = pp.faceCells();
-        scalarField& pghfB = ghfB.boundaryFieldRef()[patchi];
-
-        forAll(pp, i)
-        {
-            const label P = faceCells[i];
-            pghfB[i] = faceLevel(isCut[P], level[P], cN[i], lN[i], pghfB[i]);
-        }
-    }
+    );
 
     return tghfB;
 }
