@@ -54,7 +54,8 @@ Description
     - sigma = 0: no interface curvature, no surface-tension force.
     - Written at output times: the fields, and U_lab, the lab-frame
       velocity R(theta) & (U + w x r).
-    - Progress line every progressInterval steps (controlDict, default 10).
+    - Progress line every progressInterval steps (controlDict, default 10;
+      class progressReport of libsolverControls).
 
     No mesh motion, no local time stepping, no MRF (the frame does that).
 
@@ -67,16 +68,20 @@ Usage
     \endverbatim
 
     system/controlDict, besides interFoam's entries (adjustTimeStep, maxCo,
-    maxAlphaCo, maxDeltaT):
+    maxAlphaCo, maxDeltaT), re-read every time step:
     \verbatim
     progressInterval 50;    // time steps between progress lines, >= 1
     maxCoAbort      100;    // Courant number that stops the run, > 0
     \endverbatim
+    system/fvSolution PIMPLE, with consistent yes: consistentMaxRatio
+    (default 1e4, >= 1; class couplingControl), re-read every time step.
 
-    Reliability checks (doc/dictionaryReference.md): the start time
-    directory must be complete (checkStartTime.H), the run stops on
+    Reliability checks (libsolverControls, doc/dictionaryReference.md):
+    the start time directory must be complete (startTimeCheck), 'phases'
+    two different names (phaseNamesCheck), partialSlip's beta in [0, 1]
+    (wallSlipCheck); after every pressure corrector the run stops on
     non-finite U, p_rgh, alpha or a Courant number above maxCoAbort without
-    writing that time (checkFieldsFinite.H).
+    writing that time (faultGuard).
 
     The thesis' numerical set-up: presets/fvSolution.thesis and
     presets/controlDict.thesis in the solver's folder.
@@ -95,14 +100,18 @@ Usage
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "CorrectPhi.H"
-#include "IOmanip.H"
 #include "freeSurfaceReference.H"
 #include "airDamping.H"
 #include "interfaceBuoyancy.H"
 #include "fluxReconstruction.H"
 #include "wallFlux.H"
 #include "uniformDimensionedFields.H"
-#include "partialSlipFvPatchFields.H"
+#include "startTimeCheck.H"
+#include "phaseNamesCheck.H"
+#include "wallSlipCheck.H"
+#include "faultGuard.H"
+#include "progressReport.H"
+#include "couplingControl.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -123,15 +132,15 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     // Reliability checks: a complete start time directory, two
     // phase names, wall slip in range; a numerical-fault guard every step
-    #include "checkStartTime.H"
+    startTimeCheck(runTime).check();
     #include "createMesh.H"
     #include "createLTS.H"
     #include "initContinuityErrs.H"
     #include "createControl.H"
     #include "createTimeControls.H"
-    #include "checkPhases.H"
+    phaseNamesCheck::check(mesh);
     #include "createFields.H"
-    #include "checkWallSlip.H"
+    wallSlipCheck(U).check();
     #include "createAlphaFluxes.H"
 
     // Make the initial flux divergence-free
@@ -150,9 +159,12 @@ int main(int argc, char *argv[])
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 
-    #include "createProgress.H"
-    #include "createFaultControls.H"
-    #include "createCouplingControls.H"
+    progressReport progress(runTime, alpha1);
+    faultGuard faults(runTime);
+    couplingControl coupling(pimple.dict());
+
+    // pEqn.H's name for the coupling limit, following its re-reads
+    const scalar& consistentMaxRatio = coupling.maxRatio();
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
     Info<< "\nStarting time loop\n" << endl;
@@ -160,9 +172,9 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         #include "readTimeControls.H"
-        #include "readProgressControls.H"
-        #include "readFaultControls.H"
-        #include "readCouplingControls.H"
+        progress.read();
+        faults.read();
+        coupling.read(pimple.dict());
         surfaceRef.read(pimple.dict());
         damping.read(pimple.dict());
         buoyancy.read(pimple.dict());
@@ -199,7 +211,7 @@ int main(int argc, char *argv[])
             while (pimple.correct())
             {
                 #include "pEqn.H"
-                #include "checkFieldsFinite.H"
+                faults.check(U, p_rgh, alpha1, phi, pimple);
             }
         }
 
@@ -212,7 +224,7 @@ int main(int argc, char *argv[])
 
         runTime.write();
 
-        #include "progress.H"
+        progress.write(frame, CoNum, alphaCoNum);
 
         runTime.printExecutionTime(Info);
     }
