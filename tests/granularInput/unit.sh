@@ -18,4 +18,12 @@ else
 fi
 grep -q "^End" log.Test-granularInput || fail "Test-granularInput did not finish"
 ! grep -q "^FAILED" log.Test-granularInput || fail "a check failed"
+# fatalErrorTrap (header-only): throwing inside, states restored, also when
+# an exception leaves the scope
+command -v Test-fatalErrorTrap > /dev/null \
+    || fail "Test-fatalErrorTrap is not built (tests/Allwmake builds tests/*/Test-*)"
+Test-fatalErrorTrap > log.Test-fatalErrorTrap 2>&1 || true
+grep -E "^(ok|FAILED)|checks passed" log.Test-fatalErrorTrap || true
+grep -q "^End" log.Test-fatalErrorTrap || fail "Test-fatalErrorTrap did not finish"
+! grep -q "^FAILED" log.Test-fatalErrorTrap || fail "a check of Test-fatalErrorTrap failed"
 echo "granularInput unit tests: passed"

@@ -1,6 +1,5 @@
 #!/bin/bash
-# Unit tests of libsolverControls on the rigidBox mesh: fatalErrorTrap
-# (throwing inside, states restored, also by an exception), faultGuard
+# Unit tests of libsolverControls on the rigidBox mesh: faultGuard
 # (maxCoAbort default and range errors, a NaN or Inf in U, p_rgh, alpha1,
 # the Courant number of a uniform flux against its formula and above
 # maxCoAbort), progressReport (progressInterval default and range errors,
@@ -12,7 +11,6 @@
 
 makeBox box
 
-runTest log.fatalErrorTrap Test-fatalErrorTrap
 runTest log.faultGuard Test-faultGuard -case box
 runTest log.progressReport Test-progressReport -case box
 

@@ -42,7 +42,7 @@ Description
 
     if (pimple.consistent())
     {
-        trAtU = 1.0/max(1.0/rAU - UEqn.H1(), 1.0/(consistentMaxRatio*rAU));
+        trAtU = 1.0/max(1.0/rAU - UEqn.H1(), 1.0/(coupling.maxRatio()*rAU));
         trAtUf = fvc::interpolate(trAtU());
 
         const surfaceScalarField oldForceFlux

@@ -163,9 +163,6 @@ int main(int argc, char *argv[])
     faultGuard faults(runTime);
     couplingControl coupling(pimple.dict());
 
-    // pEqn.H's name for the coupling limit, following its re-reads
-    const scalar& consistentMaxRatio = coupling.maxRatio();
-
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
     Info<< "\nStarting time loop\n" << endl;
 

@@ -18,6 +18,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "granularInput.H"
+#include "fatalErrorTrap.H"
 #include "ITstream.H"
 #include "token.H"
 #include "OStringStream.H"
@@ -194,6 +195,11 @@ Foam::scalar Foam::granularInput::getScalarOrDefault
 
 bool Foam::granularInput::interval::contains(const scalar v) const
 {
+    // Ordered comparisons of a NaN raise FE_INVALID, which FOAM_SIGFPE traps
+    if (std::isnan(v))
+    {
+        return false;
+    }
     const bool aboveLow = lowOpen ? (v > low) : (v >= low);
     const bool belowHigh = highOpen ? (v < high) : (v <= high);
     return aboveLow && belowHigh;
@@ -338,17 +344,18 @@ Foam::vector Foam::granularInput::getVector
     vecIs.rewind();
     vector value(Zero);
     bool good = true;
-    const bool throwing = FatalIOError.throwExceptions();
-    try
     {
-        vecIs >> value;
-        good = !vecIs.bad() && !vecIs.nRemainingTokens();
+        const fatalErrorTrap trap;
+        try
+        {
+            vecIs >> value;
+            good = !vecIs.bad() && !vecIs.nRemainingTokens();
+        }
+        catch (const Foam::error&)
+        {
+            good = false;
+        }
     }
-    catch (const Foam::IOerror&)
-    {
-        good = false;
-    }
-    FatalIOError.throwExceptions(throwing);
     for (direction d = 0; good && d < vector::nComponents; ++d)
     {
         good = std::isfinite(value[d]);

@@ -19,6 +19,7 @@ License
 
 #include "rotatingFrame.H"
 #include "granularInput.H"
+#include "fatalErrorTrap.H"
 #include "Constant.H"
 #include "ZeroConstant.H"
 #include "OneConstant.H"
@@ -136,17 +137,18 @@ void Foam::rotatingFrame::read(const dictionary& dict)
     {
         // The angle is the exact integral of the rate: the Function1 must
         // have one (Function1's default integrate() is NotImplemented)
-        const bool prevThrow = FatalError.throwExceptions();
         bool integrable = true;
-        try
         {
-            (void)rate_->integrate(0, 1);
+            const fatalErrorTrap trap;
+            try
+            {
+                (void)rate_->integrate(0, 1);
+            }
+            catch (const Foam::error&)
+            {
+                integrable = false;
+            }
         }
-        catch (const Foam::error&)
-        {
-            integrable = false;
-        }
-        FatalError.throwExceptions(prevThrow);
 
         if (!integrable)
         {

@@ -127,6 +127,11 @@ void testInterval()
 
     const interval geLt(interval::geLt(0, 90));
     checkTrue("geLt(0, 90) contains 0, excludes 90", geLt.contains(0) && !geLt.contains(90));
+    checkTrue
+    (
+        "no interval contains NaN (and no FE_INVALID trap)",
+        !closed.contains(std::nan("")) && !geLt.contains(std::nan(""))
+    );
 
     checkTrue("gt(0).str(d) is '0 < d'", gt.str("d") == "0 < d");
     checkTrue("closed(0, 1).str(x) is '0 <= x <= 1'", closed.str("x") == "0 <= x <= 1");

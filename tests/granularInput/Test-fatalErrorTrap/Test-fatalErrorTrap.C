@@ -19,7 +19,7 @@ Application
     Test-fatalErrorTrap
 
 Description
-    Unit tests of fatalErrorTrap (libsolverControls): outside a trap
+    Unit tests of fatalErrorTrap (libgranularInput): outside a trap
     FatalError and FatalIOError do not throw; inside one both throw and the
     errors are caught with their messages (an IOerror with its file); the
     destructor restores the previous states, after a nested trap (still

@@ -19,8 +19,8 @@ Namespace
     Foam::testChecks
 
 Description
-    Checks of the errors a call raises, for the Test- programs of
-    libsolverControls (with testChecks.H): the call runs inside a
+    Checks of the errors a call raises, for the Test- programs (with
+    testChecks.H): the call runs inside a
     fatalErrorTrap, so an error is caught instead of ending the program.
 
     - checkFatalIOError: the call raises a FatalIOError whose message and
