@@ -1,6 +1,6 @@
 """Steady rectilinear mu(I) flow along a periodic incline channel, solved
 on its cross-section with numpy alone: an independent reference for
-rotatingGranularInterFoam's side-wall channel (tests/boundaryConditions/
+rotatingGranularInterFoam's side-wall channel (tests/src/granularBoundaryConditions/
 coulombSideWalls.py).
 
 For a flow u(y, z) along the slope with no cross-flow the pressure is

@@ -31,9 +31,12 @@ function(rgif_test name script)
         ENVIRONMENT "RGIF_TESTS=${PROJECT_SOURCE_DIR};RGIF_TEST_NAME=${name}")
 endfunction()
 
-# Each area (platform, granularRheology, ...) lists its tests in its own
-# CMakeLists.txt
-file(GLOB areaLists RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "*/CMakeLists.txt")
+# Each area lists its tests in its own CMakeLists.txt: the libraries' and
+# the application's tests in src/<library>/ and applications/<application>/
+# (mirroring the source tree), the tools', cases' and platform's at the top
+# (drumCase, foamRun, platform, ...)
+file(GLOB areaLists RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
+    "*/CMakeLists.txt" "src/*/CMakeLists.txt" "applications/*/CMakeLists.txt")
 foreach(list ${areaLists})
     get_filename_component(area "${list}" DIRECTORY)
     add_subdirectory(${area})

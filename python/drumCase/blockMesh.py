@@ -28,7 +28,7 @@ def o_grid_counts(n_across, inner_ratio, centre=None):
     along x (the O-grid is symmetric about y = 0); "cells": nInner odd, a
     row of cells centred on y = 0, whose polyDualMesh then has its faces
     there. A half fill's flat surface y = 0 then lies on faces, where a
-    drum at rest stays exactly at rest (tests/solver/quiescentDrum).
+    drum at rest stays exactly at rest (tests/applications/rotatingGranularInterFoam/quiescentDrum).
     None: the nearest count."""
     a_over_r = inner_ratio / math.sqrt(2.0)
     x = n_across * a_over_r

@@ -69,7 +69,7 @@ def _walls(P):
         # No relaxationFactors: v1912's fvMatrix::relax(1) adds max - min
         # of a wall's internal coefficients to the tangential diagonal,
         # with the old velocity in the source, a drag towards the last
-        # step's velocity on sliding faces (tests/boundaryConditions/
+        # step's velocity on sliding faces (tests/src/granularBoundaryConditions/
         # coulombIncline)
         S["RELAXATION"] = (
             "// No relaxationFactors: with coulombFriction walls even a "

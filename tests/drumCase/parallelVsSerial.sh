@@ -28,7 +28,7 @@ ENDTIME=1.2
 WINDOW=0.05
 
 # MAKE_OPTIONS: further makeDrumCase options (the coulombFriction variant,
-# tests/boundaryConditions/coulombParallel.sh)
+# tests/src/granularBoundaryConditions/coulombParallel.sh)
 # The step of the measurements above (maxDeltaT 1e-3 s, maxCo 0.5): the
 # window lies past the first avalanche's peak at that step; under the
 # default 4e-3 s cap the avalanche comes later (its onset is first order in

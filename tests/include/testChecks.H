@@ -20,8 +20,9 @@ Namespace
 
 Description
     The checks of the Test- programs: each prints one line, "ok: ..." or
-    "FAILED: ...", and is counted; summary() prints the count and gives the
-    program's exit status (1 if any check failed). A value that is not
+    "FAILED: ...", and is counted; summary() prints the count and, if any
+    check failed, ends the program with exit status 1 (std::exit: the value
+    main returns is lost at OpenFOAM v1912's shutdown, which exits 0). A value that is not
     finite fails every check.
 
 Usage
@@ -46,6 +47,7 @@ Usage
 #include "scalar.H"
 #include "vector.H"
 #include "messageStream.H"
+#include <cstdlib>
 #include "OStringStream.H"
 
 #include <cmath>
@@ -161,7 +163,7 @@ inline int summary(const std::string& program)
     {
         Info<< "FAILED: " << nFailed() << " checks"
             << (nChecks() ? "" : " (no check made)") << endl;
-        return 1;
+        std::exit(1);
     }
     Info<< "End" << endl;
     return 0;

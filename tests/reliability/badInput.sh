@@ -8,8 +8,8 @@
 # mu(I) coefficients (muI, muIRegularised, friction laws), the wall slip
 # (partialSlip beta, navierSlip), rotatingFrameProperties, the phases of
 # transportProperties and the solver's controlDict keywords. Self-contained
-# (same kinds of variants as tests/granularRheology/badInput.sh and
-# tests/solver/badInput.sh, here on a drum case and the drum solver).
+# (same kinds of variants as tests/src/granularRheology/badInput.sh and
+# tests/applications/rotatingGranularInterFoam/badInput.sh, here on a drum case and the drum solver).
 # Prints each bad input and the first line of its error message.
 . "$RGIF_TESTS/testFunctions"
 . "$RGIF_TESTS/reliability/reliabilityFunctions"

@@ -3,7 +3,7 @@
 # FatalError naming the reason, and no time directory holding the bad
 # step (or any non-finite value) is written, with floating-point trapping
 # (FOAM_SIGFPE, this environment's default) and without it
-# (FOAM_SIGFPE=false). The solver's guard (checkFieldsFinite.H, after every
+# (FOAM_SIGFPE=false). The solver's guard (faultGuard, after every
 # pressure corrector) stops on
 #   - a Courant number above controlDict maxCoAbort (default 100): an
 #     absurd fixed time step (deltaT 10 s, adjustTimeStep no: Co ~ 7500 in
