@@ -6,9 +6,5 @@
 # line (see the program's header).
 . "$RGIF_TESTS/testFunctions"
 
-command -v Test-lineFit > /dev/null \
-    || fail "Test-lineFit is not built (run tests/Allwmake)"
 
-runLogged log.Test-lineFit Test-lineFit
-grep -E "^(ok|FAILED)|checks passed" log.Test-lineFit
-grep -q "^End" log.Test-lineFit || fail "Test-lineFit did not finish"
+runTestProgram log.Test-lineFit Test-lineFit

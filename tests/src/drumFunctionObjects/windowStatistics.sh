@@ -7,14 +7,4 @@
 # 400 AR(1) replicates with and without a trend; see the program's header).
 . "$RGIF_TESTS/testFunctions"
 
-command -v Test-windowStatistics > /dev/null \
-    || fail "Test-windowStatistics is not built (run tests/Allwmake)"
-
-if Test-windowStatistics > log.Test-windowStatistics 2>&1
-then
-    grep -E "^(ok|FAILED)|checks passed" log.Test-windowStatistics
-else
-    cat log.Test-windowStatistics
-    fail "Test-windowStatistics failed (log: $PWD/log.Test-windowStatistics)"
-fi
-grep -q "^End" log.Test-windowStatistics || fail "Test-windowStatistics did not finish"
+runTestProgram log.Test-windowStatistics Test-windowStatistics

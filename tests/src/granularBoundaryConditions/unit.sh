@@ -7,9 +7,6 @@
 # and slipLength inf.
 . "$RGIF_TESTS/testFunctions"
 
-command -v Test-navierSlip > /dev/null \
-    || fail "Test-navierSlip is not built (./Allwmake builds tests/*/Test-*)"
-
 mkdir -p case/system case/constant case/0
 cat > case/system/blockMeshDict <<'EOB'
 FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
@@ -58,14 +55,7 @@ boundaryField
 EOB
 
 runLogged log.blockMesh blockMesh -case case
-if ! Test-navierSlip -case case -slipLength 0.1 > log.Test-navierSlip 2>&1
-then
-    grep -E "^(ok|FAILED)" log.Test-navierSlip || true
-    tail -20 log.Test-navierSlip
-    fail "Test-navierSlip failed"
-fi
-grep -E "^(ok|FAILED)" log.Test-navierSlip
-grep -q "^FAILED" log.Test-navierSlip && fail "a check failed"
+runTestProgram log.Test-navierSlip Test-navierSlip -case case -slipLength 0.1
 nOk=$(grep -c "^ok" log.Test-navierSlip)
 [ "$nOk" -ge 40 ] || fail "only $nOk checks ran (expected >= 40)"
 grep -q "^Test-navierSlip: \([0-9]*\) of \1 checks passed" log.Test-navierSlip || fail "no final verdict"

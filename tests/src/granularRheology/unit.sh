@@ -9,9 +9,6 @@
 # (bottom, top), a cyclic pair (x) and plain patches (z).
 . "$RGIF_TESTS/testFunctions"
 
-command -v Test-granularRheology > /dev/null \
-    || fail "Test-granularRheology is not built (run tests/Allwmake)"
-
 mkdir -p box/system box/constant
 cat > box/system/controlDict <<'DICT'
 FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
@@ -53,14 +50,5 @@ boundary
 DICT
 
 runLogged log.blockMesh blockMesh -case box
-if Test-granularRheology -case box > log.Test-granularRheology 2>&1
-then
-    grep -E "^(ok|FAILED)|checks passed|^    " log.Test-granularRheology
-else
-    grep -E "^(ok|FAILED)|checks passed|^    " log.Test-granularRheology || true
-    tail -n 30 log.Test-granularRheology
-    fail "Test-granularRheology failed (log: $PWD/log.Test-granularRheology)"
-fi
-grep -q "^End" log.Test-granularRheology || fail "Test-granularRheology did not finish"
-! grep -q "^FAILED" log.Test-granularRheology || fail "a check failed"
+runTestProgram log.Test-granularRheology Test-granularRheology -case box
 echo "granularRheology unit tests: passed"

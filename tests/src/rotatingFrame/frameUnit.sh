@@ -8,19 +8,7 @@
 # forces, gh/ghf and rho grad(gh) = rho g(t) + centrifugal force.
 . "$RGIF_TESTS/testFunctions"
 
-command -v Test-rotatingFrame > /dev/null \
-    || fail "Test-rotatingFrame is not built (run tests/Allwmake)"
-
 cp -r "$RGIF_TESTS/applications/rotatingGranularInterFoam/rigidBox" case
 runLogged log.blockMesh blockMesh -case case
-if Test-rotatingFrame -case case > log.Test-rotatingFrame 2>&1
-then
-    grep -E "^(ok|FAILED)|checks passed" log.Test-rotatingFrame
-else
-    grep -E "^(ok|FAILED)|checks passed|^    " log.Test-rotatingFrame || true
-    tail -n 20 log.Test-rotatingFrame
-    fail "Test-rotatingFrame failed (log: $PWD/log.Test-rotatingFrame)"
-fi
-grep -q "^End" log.Test-rotatingFrame || fail "Test-rotatingFrame did not finish"
-! grep -q "^FAILED" log.Test-rotatingFrame || fail "a check failed"
+runTestProgram log.Test-rotatingFrame Test-rotatingFrame -case case
 echo "rotatingFrame unit tests: passed"

@@ -10,7 +10,7 @@
 
 makeBox box
 
-runTest log.complete Test-startTimeCheck -case box
+runTestProgram log.complete Test-startTimeCheck -case box
 
 # damaged NAME EXPECTED COMMAND...: copy box to NAME, apply COMMAND there;
 # the check must name every '|'-separated part of EXPECTED (none: the start
@@ -24,9 +24,9 @@ damaged()
     (cd "$name" && eval "$*") || fail "$name: could not apply '$*'"
     if [ -n "$expected" ]
     then
-        runTest "log.$name" Test-startTimeCheck -case "$name" -incomplete "$expected"
+        runTestProgram "log.$name" Test-startTimeCheck -case "$name" -incomplete "$expected"
     else
-        runTest "log.$name" Test-startTimeCheck -case "$name"
+        runTestProgram "log.$name" Test-startTimeCheck -case "$name"
     fi
 }
 

@@ -11,8 +11,8 @@
 
 makeBox box
 
-runTest log.faultGuard Test-faultGuard -case box
-runTest log.progressReport Test-progressReport -case box
+runTestProgram log.faultGuard Test-faultGuard -case box
+runTestProgram log.progressReport Test-progressReport -case box
 
 nRev=$(grep -c '^Progress: t = .* rev), dt = ' log.progressReport || true)
 nStatic=$(grep '^Progress: t = ' log.progressReport | grep -vc ' rev)' || true)
@@ -25,6 +25,6 @@ grep -q '^Volume of alpha.grains at the start: 0.05.* m3; progress every 10 time
 echo "ok: 4 progress lines with revolutions, 1 for a static frame"
 
 # Comparing a NaN traps with FOAM_SIGFPE: the NaN beta case runs without
-FOAM_SIGFPE=false runTest log.inputChecks Test-inputChecks -case box
+FOAM_SIGFPE=false runTestProgram log.inputChecks Test-inputChecks -case box
 
 echo "solverControls unit tests: passed"
