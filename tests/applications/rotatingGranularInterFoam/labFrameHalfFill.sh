@@ -14,6 +14,7 @@
 # axis (pRefPoint). The air's spurious currents (~1 m/s, interFoam's, in
 # both frames) are not compared.
 . "$RGIF_TESTS/testFunctions"
+. "$RGIF_TESTS/applications/rotatingGranularInterFoam/labFrameFunctions"
 
 cp -r "$RGIF_TESTS/applications/rotatingGranularInterFoam/rigidBox" drum
 sed -i "s/^n .*/n       21;/" drum/system/blockMeshDict
@@ -38,19 +39,7 @@ runLogged log.setFields setFields -case drum
 
 cp -r drum lab
 rm -f lab/constant/rotatingFrameProperties
-cat > lab/constant/dynamicMeshDict <<'DICT'
-FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
-dynamicFvMesh   dynamicMotionSolverFvMesh;
-motionSolver    solidBody;
-solidBodyMotionFunction rotatingMotion;
-origin  (0 0 0);
-axis    (0 0 1);
-omega   0.5235987755982988;     // 5 rpm
-DICT
-cat > lab/constant/turbulenceProperties <<'DICT'
-FoamFile { version 2.0; format ascii; class dictionary; object turbulenceProperties; }
-simulationType  laminar;
-DICT
+writeLabFrameMotion lab 0.5235987755982988     # 5 rpm
 sed -i 's/noSlip;/movingWallVelocity; value uniform (0 0 0);/' lab/0/U
 sed -i 's/"pcorr\.\*"/"(pcorr|pcorrFinal)"/; s|^\( *pRefPoint .*\)|\1\n    correctPhi yes;|' lab/system/fvSolution
 foamDictionary -entry application -set interFoam lab/system/controlDict > /dev/null

@@ -19,6 +19,7 @@
 # force is a gradient and shows only in p (a wrong sign: 780%); the
 # velocity checks the Euler force (a wrong sign: 200%).
 . "$RGIF_TESTS/testFunctions"
+. "$RGIF_TESTS/applications/rotatingGranularInterFoam/labFrameFunctions"
 
 table="table ((0 0) (0.5 6.283185307179586) (100 6.283185307179586))"
 
@@ -49,19 +50,7 @@ FoamFile { version 2.0; format ascii; class dictionary; object transportProperti
 transportModel  Newtonian;
 nu              0.01;
 DICT
-    cat > "$lab/constant/turbulenceProperties" <<'DICT'
-FoamFile { version 2.0; format ascii; class dictionary; object turbulenceProperties; }
-simulationType  laminar;
-DICT
-    cat > "$lab/constant/dynamicMeshDict" <<DICT
-FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
-dynamicFvMesh   dynamicMotionSolverFvMesh;
-motionSolver    solidBody;
-solidBodyMotionFunction rotatingMotion;
-origin  (0 0 0);
-axis    (0 0 1);
-omega   $table;
-DICT
+    writeLabFrameMotion "$lab" "$table"
     cat > "$lab/0/U" <<'DICT'
 FoamFile { version 2.0; format ascii; class volVectorField; object U; }
 dimensions      [0 1 -1 0 0 0 0];

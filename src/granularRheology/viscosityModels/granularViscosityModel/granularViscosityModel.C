@@ -33,6 +33,32 @@ const Foam::word Foam::granularViscosityModel::muName("muI");
 const Foam::word Foam::granularViscosityModel::nuName("nuGranular");
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The header of a field the model computes and writes (not read: it is
+// derived from U and p on every correction)
+Foam::IOobject writtenField
+(
+    const Foam::word& name,
+    const Foam::volVectorField& U
+)
+{
+    return Foam::IOobject
+    (
+        name,
+        U.time().timeName(),
+        U.db(),
+        Foam::IOobject::NO_READ,
+        Foam::IOobject::AUTO_WRITE
+    );
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 const Foam::dictionary&
@@ -240,42 +266,21 @@ Foam::granularViscosityModel::granularViscosityModel
     pName_("p"),
     I_
     (
-        IOobject
-        (
-            IName,
-            U.time().timeName(),
-            U.db(),
-            IOobject::NO_READ,
-            IOobject::AUTO_WRITE
-        ),
+        writtenField(IName, U),
         U.mesh(),
         dimensionedScalar(dimless, Zero),
         calculatedFvPatchScalarField::typeName
     ),
     mu_
     (
-        IOobject
-        (
-            muName,
-            U.time().timeName(),
-            U.db(),
-            IOobject::NO_READ,
-            IOobject::AUTO_WRITE
-        ),
+        writtenField(muName, U),
         U.mesh(),
         dimensionedScalar(dimless, Zero),
         calculatedFvPatchScalarField::typeName
     ),
     nu_
     (
-        IOobject
-        (
-            nuName,
-            U.time().timeName(),
-            U.db(),
-            IOobject::NO_READ,
-            IOobject::AUTO_WRITE
-        ),
+        writtenField(nuName, U),
         U.mesh(),
         dimensionedScalar("nuMax", dimViscosity, nuMaxDefault),
         calculatedFvPatchScalarField::typeName
