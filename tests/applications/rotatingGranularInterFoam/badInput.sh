@@ -86,7 +86,7 @@ expectFatal badBuoyancyLayers "$fvs" "'buoyancyLayers'" ">= 1"
 
 newCase badDampingTime
 foamDictionary -entry PIMPLE/airDamping -add "{ timeScale 0; }" badDampingTime/$fvs > /dev/null
-expectFatal badDampingTime "$fvs" "'timeScale'" "> 0"
+expectFatal badDampingTime "$fvs" "'timeScale'" "0 < timeScale"
 
 newCase badDampingAlpha
 foamDictionary -entry PIMPLE/airDamping -add "{ timeScale 1e-3; alphaMax 0.7; }" badDampingAlpha/$fvs > /dev/null

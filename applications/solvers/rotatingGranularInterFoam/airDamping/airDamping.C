@@ -18,6 +18,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "airDamping.H"
+#include "granularInput.H"
 #include "fvmSup.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -54,24 +55,20 @@ void Foam::airDamping::read(const dictionary& pimpleDict)
 
     const dictionary& dict = *dictPtr;
 
-    timeScale_ = dict.get<scalar>("timeScale");
-    if (!(timeScale_ > 0) || !std::isfinite(timeScale_))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'timeScale' in " << dict.name() << " is " << timeScale_
-            << ": the relaxation time of the air [s], allowed range: a"
-            << " number > 0" << nl << exit(FatalIOError);
-    }
+    using namespace granularInput;
 
-    alphaMax_ = dict.lookupOrDefault<scalar>("alphaMax", 0.01);
-    if (!(alphaMax_ > 0 && alphaMax_ <= 0.5))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'alphaMax' in " << dict.name() << " is " << alphaMax_
-            << ": the grains' volume fraction from which on the air is not"
-            << " damped, allowed range: 0 < alphaMax <= 0.5 (default 0.01)"
-            << nl << exit(FatalIOError);
-    }
+    timeScale_ = getScalarInRange
+    (
+        dict, "timeScale", dimTime, interval::gt(0),
+        "the relaxation time of the air [s]"
+    );
+
+    alphaMax_ = getScalarInRangeOrDefault
+    (
+        dict, "alphaMax", dimless, 0.01, interval::gtLe(0, 0.5),
+        "the grains' volume fraction from which on the air is not damped"
+        " (default 0.01)"
+    );
 
     for (const entry& e : dict)
     {
