@@ -101,7 +101,7 @@ void Foam::leanInterfaceProperties::readCAlpha()
 }
 
 
-void Foam::leanInterfaceProperties::calcNHatf()
+void Foam::leanInterfaceProperties::calcNHatf() const
 {
     const fvMesh& mesh = alpha1_.mesh();
 
@@ -111,6 +111,8 @@ void Foam::leanInterfaceProperties::calcNHatf()
 
     // Face unit interface normal flux
     nHatf_ = (gradAlphaf/(mag(gradAlphaf) + deltaN_)) & mesh.Sf();
+
+    nHatfStale_ = false;
 }
 
 
@@ -141,7 +143,8 @@ Foam::leanInterfaceProperties::leanInterfaceProperties
         ),
         alpha1.mesh(),
         dimensionedScalar(dimArea, Zero)
-    )
+    ),
+    nHatfStale_(true)
 {
     if (needSurfaceTension(alpha1, dict))
     {
@@ -153,7 +156,6 @@ Foam::leanInterfaceProperties::leanInterfaceProperties
         Info<< "Surface tension: sigma = 0, no curvature or surface tension"
             << " force (interface normal for the compression only)" << endl;
         readCAlpha();
-        calcNHatf();
     }
 }
 
@@ -169,7 +171,17 @@ Foam::scalar Foam::leanInterfaceProperties::cAlpha() const
 const Foam::surfaceScalarField&
 Foam::leanInterfaceProperties::nHatf() const
 {
-    return full_.valid() ? full_->nHatf() : nHatf_;
+    if (full_.valid())
+    {
+        return full_->nHatf();
+    }
+
+    if (nHatfStale_)
+    {
+        calcNHatf();
+    }
+
+    return nHatf_;
 }
 
 
@@ -201,7 +213,9 @@ void Foam::leanInterfaceProperties::correct()
     }
     else
     {
-        calcNHatf();
+        // Computed when next asked for: the last correct() of an alpha
+        // solve is not followed by a use
+        nHatfStale_ = true;
     }
 }
 

@@ -34,9 +34,17 @@ Description
     - Surface tension active (sigma a non-zero number, a surfaceTensionModel
       dictionary, or alphaContactAngle conditions on alpha1): OpenFOAM's
       interfaceProperties does everything (nHatf, contact angle, K, force).
-    - sigma = 0 (the granular cases): only nHatf is computed (at
-      construction and by correct(), after each alpha update); no
-      curvature, no force.
+    - sigma = 0 (the granular cases): only nHatf, no curvature, no force.
+      nHatf is computed on demand: correct() only marks it stale, nHatf()
+      recomputes a stale one from the current alpha1. interFoam's
+      alphaEqn.H calls correct() after every alpha update; with MULESCorr
+      the normal after the last one was never used (the next alpha
+      solve's predictor does not use nHatf and is itself followed by
+      correct()): one gradient, interpolation and normalisation fewer per
+      alpha solve (sub-cycle, outer corrector). alpha1 is read at
+      construction and then changes only in alphaEqn.H, each time
+      followed by correct(), and the mesh does not move: the normal is
+      the one an eager correct() gave.
 
     Either way nHatf equals OpenFOAM's (no contact-angle patches in the
     second case), so the results equal interFoam's.
@@ -95,8 +103,12 @@ class leanInterfaceProperties
         //- Stabilisation of the normal (without surface tension)
         dimensionedScalar deltaN_;
 
-        //- Face unit-normal flux (without surface tension)
-        surfaceScalarField nHatf_;
+        //- Face unit-normal flux (without surface tension), computed
+        //  on demand by nHatf()
+        mutable surfaceScalarField nHatf_;
+
+        //- Is nHatf_ out of date with alpha1 (set by correct())?
+        mutable bool nHatfStale_;
 
 
     // Private Member Functions
@@ -112,7 +124,7 @@ class leanInterfaceProperties
         void readCAlpha();
 
         //- Compute nHatf from alpha1 (without surface tension)
-        void calcNHatf();
+        void calcNHatf() const;
 
         //- No copy construct
         leanInterfaceProperties(const leanInterfaceProperties&) = delete;
@@ -146,8 +158,9 @@ public:
         //- Compression coefficient
         scalar cAlpha() const;
 
-        //- Face unit-normal flux (of alpha1 as of the construction or the
-        //  last correct())
+        //- Face unit-normal flux of the current alpha1 (without surface
+        //  tension computed here if stale; with it, as of the last
+        //  correct())
         const surfaceScalarField& nHatf() const;
 
         //- Surface tension force per unit area on the faces (only with
@@ -158,8 +171,8 @@ public:
         tmp<volScalarField> nearInterface() const;
 
         //- After each update of alpha1, where interFoam corrects its
-        //  interfaceProperties: nHatf (and, with surface tension, the
-        //  contact angles and the curvature)
+        //  interfaceProperties: marks nHatf stale (with surface tension
+        //  computes nHatf, the contact angles and the curvature)
         void correct();
 
         //- Re-read cAlpha (and sigma with surface tension)

@@ -28,8 +28,10 @@ Description
     the viscosity models and the interface after every alpha update, which
     a mu(I) viscosity makes costly; here
     - correct() (called by interFoam's alphaEqn.H after each alpha
-      update): the interface only, nHatf of the current alpha1 (with
-      surface tension also the contact angles and the curvature);
+      update): the interface only, nHatf of the current alpha1 (without
+      surface tension only marked stale, computed when MULES uses it;
+      with surface tension computed, with the contact angles and the
+      curvature);
     - correctViscosity() (once per outer corrector, before the momentum
       equation): the phases' viscosities, and with surface tension the
       interface once more, as interFoam's mixture.correct() there does.
