@@ -102,7 +102,9 @@ STEADY_WINDOW_REVOLUTIONS = 0.5
 STEADY_REFERENCE = "block80"
 _STEP = lambda co, dt: ["--max-co", co, "--max-delta-t", dt]
 _SIMPLEC = ["--consistent", "yes", "--momentum-predictor", "yes"]
-STEADY = {
+# the p_rgh solver of the rows run before GAMG became the default
+_PCG = ["--p-solver", "PCG"]
+STEADY_PCG = {
     "block80": ("reference", ["--n-across", "80"] + _STEP("0.5", "1e-3")),
     "block60-dt1e-3": ("mesh", ["--n-across", "60"] + _STEP("0.5", "1e-3")),
     "block40-dt1e-3": ("mesh", ["--n-across", "40"] + _STEP("0.5", "1e-3")),
@@ -123,6 +125,10 @@ STEADY = {
     "block60-simplec-dt4e-3": ("coupling", ["--n-across", "60"] + _SIMPLEC +
                                _STEP("0.5", "4e-3")),
 }
+STEADY = dict((name, (group, opts + _PCG))
+              for name, (group, opts) in STEADY_PCG.items())
+STEADY["block60-co0.25-gamg"] = ("solver", ["--n-across", "60", "--p-solver",
+                                            "GAMG"] + _STEP("0.25", "4e-3"))
 
 QUICK = {
     "reference": ("reference", ["--2d", "--n-across", "30", "--preset",

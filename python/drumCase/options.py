@@ -235,9 +235,10 @@ def parser():
                     "otherwise as --non-orthogonal: rotating, the "
                     "correction is needed for accuracy)")
     gn.add_argument("--p-solver", choices=("PCG", "GAMG"),
-                    help="p_rgh linear solver: PCG + DIC, or GAMG as the "
-                    "thesis (standard PCG: GAMG stalled on a drum at rest; "
-                    "thesis GAMG)")
+                    help="p_rgh linear solver: GAMG (both presets; "
+                    "8-14 %% less CPU than PCG on the tutorials' drum, "
+                    "rotating, with the same observables, and the same "
+                    "balance at rest), or PCG + DIC")
     gn.add_argument("--p-tolerance", type=float, help="p_rgh tolerance "
                     "(default 1e-10 with PCG, 1e-8 with GAMG)")
     gn.add_argument("--p-rel-tol", type=float, help="p_rgh relTol of the "

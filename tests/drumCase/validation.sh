@@ -60,7 +60,7 @@ expectError --p-rel-tol --p-rel-tol 1
 expectError --p-rel-tol --p-rel-tol -0.1
 expectError --gamg-coarsest --p-solver GAMG --gamg-coarsest 0
 expectError --gamg-smoother --p-solver PCG --gamg-smoother DIC
-expectError --gamg-coarsest --gamg-coarsest 5
+expectError --gamg-coarsest --p-solver PCG --gamg-coarsest 5
 
 # The Froude number outside the rolling regime warns, but writes the case
 rm -rf fast

@@ -14,11 +14,12 @@
 # Last, the potential reference: ghRef of a drum at rest is -g y_fill.
 . "$RGIF_TESTS/testFunctions"
 
+# The p_rgh solves to 1e-10 with relTol 0 in every corrector (PCG: the
+# default GAMG to 1e-8 leaves 4e-6 between the runs): with the template's
+# relTol 0.01 the non-final correctors stop at 1 % of a residual that
+# depends on the solve's level, and the runs then differ by that much
 runLogged log.make makeDrumCase --2d --rpm 5 --fill 0.7 --n-across 40 \
-    --end-time 0.02 --write-interval 0.02 base
-# The p_rgh solves to 1e-10 with relTol 0 in every corrector: with the
-# template's relTol 0.01 the non-final correctors stop at 1 % of a residual
-# that depends on the solve's level, and the runs then differ by that much
+    --p-solver PCG --end-time 0.02 --write-interval 0.02 base
 foamDictionary -entry solvers/p_rgh/relTol -set 0 base/system/fvSolution > /dev/null
 z=$(foamDictionary -entry PIMPLE/pRefPoint -value base/system/fvSolution | tr -d '()' | awk '{ print $3 }')
 [ -n "$z" ] || fail "no pRefPoint in the generated fvSolution"
