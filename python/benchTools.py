@@ -175,3 +175,15 @@ def pyplot():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     return plt
+
+
+def save_plot(fig, ax, path, xlabel, ylabel, title, **legend):
+    """Label one benchmark plot, grid both scales' ticks, add the legend
+    (matplotlib legend options in legend) and write it at 110 dpi."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(**legend)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
