@@ -34,6 +34,26 @@ Foam::leanTwoPhaseMixture::leanTwoPhaseMixture
 
 // * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * * //
 
+void Foam::leanTwoPhaseMixture::mixViscosity()
+{
+    // incompressibleTwoPhaseMixture::calcNu() after phase 1's model
+    nuModel2_->correct();
+
+    const volScalarField limitedAlpha1
+    (
+        "limitedAlpha1",
+        min(max(twoPhaseMixture::alpha1_, scalar(0)), scalar(1))
+    );
+
+    nu_ = mu()/(limitedAlpha1*rho1_ + (scalar(1) - limitedAlpha1)*rho2_);
+
+    if (surfaceTension())
+    {
+        leanInterfaceProperties::correct();
+    }
+}
+
+
 bool Foam::leanTwoPhaseMixture::read()
 {
     return

@@ -34,7 +34,10 @@ Description
       curvature);
     - correctViscosity() (once per outer corrector, before the momentum
       equation): the phases' viscosities, and with surface tension the
-      interface once more, as interFoam's mixture.correct() there does.
+      interface once more, as interFoam's mixture.correct() there does;
+    - correctViscosity1() and mixViscosity(), its two halves: phase 1's
+      model alone (viscosityPimpleControl's check after an outer loop),
+      then the rest with the next loop's alpha1.
 
 Usage
     constant/transportProperties, e.g.
@@ -106,13 +109,22 @@ public:
         //  so interFoam's second pass there is kept)
         void correctViscosity()
         {
-            incompressibleTwoPhaseMixture::correct();
-
-            if (surfaceTension())
-            {
-                leanInterfaceProperties::correct();
-            }
+            correctViscosity1();
+            mixViscosity();
         }
+
+        //- Phase 1's viscosity model alone, from the current U and p
+        //  (the outer-loop check of viscosityPimpleControl)
+        void correctViscosity1()
+        {
+            nuModel1_->correct();
+        }
+
+        //- correctViscosity() without evaluating phase 1's model again
+        //  (after correctViscosity1() from the same U and p): phase 2's
+        //  model, the mixture viscosity with the current alpha1 and, with
+        //  surface tension, the interface
+        void mixViscosity();
 
         //- Re-read transportProperties (when modified)
         virtual bool read();
