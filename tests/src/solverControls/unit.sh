@@ -5,7 +5,8 @@
 # maxCoAbort), progressReport (progressInterval default and range errors,
 # a line at steps 3, 6, 9 and the last of 10 with interval 3, counted here
 # in the log: 4 with revolutions and 1 for a static frame), and the input
-# checks (phases, partialSlip beta, consistentMaxRatio).
+# checks (phases, partialSlip beta, consistentMaxRatio, viscosityTolerance
+# and the relative change of viscosityPimpleControl).
 . "$RGIF_TESTS/testFunctions"
 . "$RGIF_TESTS/src/solverControls/solverControlsFunctions"
 

@@ -32,6 +32,13 @@ Description
     - couplingControl: consistentMaxRatio defaults to 1e4, reads 1 and
       100, re-reads a changed dictionary; 0.5 and a word raise a
       FatalIOError naming 'consistentMaxRatio' and the dictionary.
+    - viscosityPimpleControl: viscosityTolerance is 0 (off) when absent,
+      reads 0.02; 0, 1 and a word raise a FatalIOError naming
+      'viscosityTolerance', the dictionary and the range; the relative
+      change of the viscosity: uniform 2 -> 1 is 0.5 (mean and max),
+      with alpha1 0.25 the mean is the same and the max (alpha1 >= 0.5
+      only) 0, both zero is 0, one cell from 1 to 4 of uniform 1 gives
+      the mean 0.75 V_0/V and the max 0.75.
 
     Prints one line per check and exits 1 if any check fails.
 
@@ -43,6 +50,7 @@ Description
 #include "phaseNamesCheck.H"
 #include "wallSlipCheck.H"
 #include "couplingControl.H"
+#include "viscosityPimpleControl.H"
 #include "errorChecks.H"
 
 #include <limits>
@@ -206,6 +214,108 @@ int main(int argc, char *argv[])
         [&]{ couplingControl(dictOf("consistentMaxRatio large;", fvsName)); },
         {"'consistentMaxRatio'", fvsName, "not a number"}
     );
+
+    // viscosityPimpleControl: the tolerance
+    checkAbs
+    (
+        "viscosityTolerance absent: 0 (off)",
+        viscosityPimpleControl::readTolerance(dictOf("", fvsName)),
+        0,
+        0
+    );
+    checkAbs
+    (
+        "viscosityTolerance 0.02",
+        viscosityPimpleControl::readTolerance
+        (
+            dictOf("viscosityTolerance 0.02;", fvsName)
+        ),
+        0.02,
+        0
+    );
+    for (const std::string tol : {"0", "1"})
+    {
+        checkFatalIOError
+        (
+            "viscosityTolerance " + tol + " refused",
+            [&]
+            {
+                viscosityPimpleControl::readTolerance
+                (
+                    dictOf("viscosityTolerance " + tol + ";", fvsName)
+                );
+            },
+            {"'viscosityTolerance'", fvsName, "0 < viscosityTolerance < 1"}
+        );
+    }
+    checkFatalIOError
+    (
+        "viscosityTolerance small refused",
+        [&]
+        {
+            viscosityPimpleControl::readTolerance
+            (
+                dictOf("viscosityTolerance small;", fvsName)
+            );
+        },
+        {"'viscosityTolerance'", fvsName, "not a number"}
+    );
+
+    // viscosityPimpleControl: the relative change
+    {
+        const auto field = [&](const word& name, const scalar value)
+        {
+            return volScalarField
+            (
+                IOobject
+                (
+                    name, runTime.timeName(), mesh,
+                    IOobject::NO_READ, IOobject::NO_WRITE, false
+                ),
+                mesh,
+                dimensionedScalar("value", dimless, value)
+            );
+        };
+        volScalarField nuUsed(field("nuUsed", 2));
+        volScalarField nuNew(field("nuNew", 1));
+        volScalarField alpha1(field("alpha1", 1));
+
+        Pair<scalar> c =
+            viscosityPimpleControl::relativeChange(nuUsed, nuNew, alpha1);
+        checkAbs("change 2 -> 1: mean", c.first(), 0.5, 1e-14);
+        checkAbs("change 2 -> 1: max", c.second(), 0.5, 1e-14);
+
+        alpha1 = dimensionedScalar("value", dimless, 0.25);
+        c = viscosityPimpleControl::relativeChange(nuUsed, nuNew, alpha1);
+        checkAbs("change 2 -> 1, alpha1 0.25: mean", c.first(), 0.5, 1e-14);
+        checkAbs
+        (
+            "change 2 -> 1, alpha1 0.25: max (no cell alpha1 >= 0.5)",
+            c.second(),
+            0,
+            0
+        );
+
+        alpha1 = dimensionedScalar("value", dimless, 1);
+        nuUsed = dimensionedScalar("value", dimless, 0);
+        nuNew = dimensionedScalar("value", dimless, 0);
+        c = viscosityPimpleControl::relativeChange(nuUsed, nuNew, alpha1);
+        checkAbs("change 0 -> 0: mean", c.first(), 0, 0);
+        checkAbs("change 0 -> 0: max", c.second(), 0, 0);
+
+        nuUsed = dimensionedScalar("value", dimless, 1);
+        nuNew = dimensionedScalar("value", dimless, 1);
+        nuNew.primitiveFieldRef()[0] = 4;
+        c = viscosityPimpleControl::relativeChange(nuUsed, nuNew, alpha1);
+        checkAbs
+        (
+            "change of one cell 1 -> 4: mean",
+            c.first(),
+            0.75*mesh.V()[0]/gSum(mesh.V()),
+            1e-14
+        );
+        checkAbs("change of one cell 1 -> 4: max", c.second(), 0.75, 1e-14);
+    }
 
     return summary("Test-inputChecks");
 }
