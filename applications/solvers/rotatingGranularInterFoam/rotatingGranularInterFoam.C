@@ -74,7 +74,11 @@ Usage
     maxCoAbort      100;    // Courant number that stops the run, > 0
     \endverbatim
     system/fvSolution PIMPLE, with consistent yes: consistentMaxRatio
-    (default 1e4, >= 1; class couplingControl), re-read every time step.
+    (default 1e4, >= 1; class couplingControl), re-read every time step;
+    viscosityTolerance (optional, 0 < tol < 1; class
+    viscosityPimpleControl): the outer loops, up to nOuterCorrectors, end
+    once the grains' viscosity of the last loop's U and p differs from the
+    one it used by less than tol (alpha1-weighted mean relative change).
 
     Reliability checks (libsolverControls, doc/dictionaryReference.md):
     the start time directory must be complete (startTimeCheck), 'phases'
@@ -97,7 +101,7 @@ Usage
 #include "leanTwoPhaseMixture.H"
 #include "rotatingFrame.H"
 #include "cyclicGravitySplit.H"
-#include "pimpleControl.H"
+#include "viscosityPimpleControl.H"
 #include "fvOptions.H"
 #include "CorrectPhi.H"
 #include "freeSurfaceReference.H"
@@ -136,7 +140,9 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
     #include "createLTS.H"
     #include "initContinuityErrs.H"
-    #include "createControl.H"
+    // pimpleControl, whose outer loops can end once the granular
+    // viscosity has converged (PIMPLE viscosityTolerance)
+    viscosityPimpleControl pimple(mesh);
     #include "createTimeControls.H"
     phaseNamesCheck::check(mesh);
     #include "createFields.H"
@@ -194,8 +200,16 @@ int main(int argc, char *argv[])
 
             // The viscosities, once per outer corrector where interFoam
             // calls mixture.correct(): in alphaEqn.H correct() is the
-            // interface only, the mu(I) viscosity being costly
-            mixture.correctViscosity();
+            // interface only, the mu(I) viscosity being costly. After the
+            // viscosity check of the previous loop the grains' is current
+            if (pimple.viscosityCurrent())
+            {
+                mixture.mixViscosity();
+            }
+            else
+            {
+                mixture.correctViscosity();
+            }
 
             if (pimple.frozenFlow())
             {
@@ -209,6 +223,30 @@ int main(int argc, char *argv[])
             {
                 #include "pEqn.H"
                 faults.check(U, p_rgh, alpha1, phi, pimple);
+            }
+
+            // viscosityTolerance: the grains' viscosity of this loop's U
+            // and p against the one this loop used; converged, it ends
+            // the time step, whose last corrector was this loop's
+            if (pimple.checkViscosity())
+            {
+                const volScalarField nuUsed
+                (
+                    "nuUsed",
+                    mixture.nuModel1().nu()
+                );
+                mixture.correctViscosity1();
+                pimple.viscosityChange
+                (
+                    nuUsed,
+                    mixture.nuModel1().nu(),
+                    alpha1
+                );
+
+                if (pimple.viscosityConverged())
+                {
+                    faults.check(U, p_rgh, alpha1, phi, true);
+                }
             }
         }
 

@@ -4,8 +4,9 @@
 # both rates, a zero axis, no origin, no axis, a rate Function1 without an
 # integral, a repeating table), a bad progressInterval (controlDict), a
 # negative sigma (transportProperties), and bad PIMPLE pressureReference,
-# hydrostaticReference, buoyancyPotential, buoyancyLayers, airDamping and
-# consistentMaxRatio entries (fvSolution). The good case runs (control).
+# hydrostaticReference, buoyancyPotential, buoyancyLayers, airDamping,
+# consistentMaxRatio and viscosityTolerance entries (fvSolution). The good
+# case runs (control).
 . "$RGIF_TESTS/testFunctions"
 
 cp -r "$RGIF_TESTS/applications/rotatingGranularInterFoam/rigidBox" good
@@ -101,5 +102,18 @@ newCase badConsistentRatio
 foamDictionary -entry PIMPLE/consistent -add yes badConsistentRatio/$fvs > /dev/null
 foamDictionary -entry PIMPLE/consistentMaxRatio -add 0.5 badConsistentRatio/$fvs > /dev/null
 expectFatal badConsistentRatio "$fvs" "'consistentMaxRatio'" ">= 1"
+
+# the outer loops' viscosity tolerance (viscosityPimpleControl)
+for tol in 0 1.5 small
+do
+    newCase badViscosityTolerance$tol
+    foamDictionary -entry PIMPLE/viscosityTolerance -add $tol badViscosityTolerance$tol/$fvs > /dev/null
+    if [ "$tol" = small ]
+    then
+        expectFatal badViscosityTolerance$tol "$fvs" "'viscosityTolerance'" "not a number"
+    else
+        expectFatal badViscosityTolerance$tol "$fvs" "'viscosityTolerance'" "0 < viscosityTolerance < 1"
+    fi
+done
 
 echo "bad input: passed"
