@@ -8,6 +8,11 @@ A step is closed by its "ExecutionTime = <cpu> s  ClockTime = <wall> s" line
 that of the "Time = " line before it, its deltaT that of the last
 "deltaT = " line (printed just before "Time = " when the step adapts; nan
 when the log has none).
+
+With PIMPLE viscosityTolerance (viscosityPimpleControl) every step also
+logs the outer loops it used ("PIMPLE: viscosity converged in N outer
+loops: ...", "... not converged in N outer loops ...", "PIMPLE:
+residualControl ended the step after N outer loops ..."): outer_loops().
 """
 import collections
 import re
@@ -17,6 +22,8 @@ Step = collections.namedtuple("Step", "time deltaT cpu clock")
 _TIME = re.compile(r"^Time = (\S+)")
 _DELTAT = re.compile(r"^deltaT = (\S+)")
 _EXEC = re.compile(r"^ExecutionTime = (\S+) s\s+ClockTime = (\S+) s")
+_LOOPS = re.compile(r"^\w+: (?:viscosity (?:not )?converged in|"
+                    r"residualControl ended the step after) (\d+) outer loop")
 
 
 def steps(path):
@@ -36,4 +43,16 @@ def steps(path):
             m = _EXEC.match(line)
             if m:
                 out.append(Step(t, dt, float(m.group(1)), float(m.group(2))))
+    return out
+
+
+def outer_loops(path):
+    """The outer loops of every step that logged them (viscosityTolerance),
+    in order; empty without the control."""
+    out = []
+    with open(path) as f:
+        for line in f:
+            m = _LOOPS.match(line)
+            if m:
+                out.append(int(m.group(1)))
     return out

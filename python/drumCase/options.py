@@ -175,11 +175,18 @@ def parser():
                     "step: for it use 5e-4 (doc/pressureVelocityCoupling.md)")
     gn.add_argument("--n-outer", type=int, help="PIMPLE outer correctors; "
                     "with more than 1 the loop stops once the initial "
-                    "residuals are below --outer-tolerance (standard 1, "
-                    "thesis 50)")
+                    "residuals are below --outer-tolerance, or with "
+                    "--viscosity-tolerance once the grains' viscosity has "
+                    "converged: then the cap (standard 1, thesis 50)")
     gn.add_argument("--outer-tolerance", type=float, help="PIMPLE "
                     "residualControl: initial residual that ends the outer "
                     "loop (default 1e-8, the thesis')")
+    gn.add_argument("--viscosity-tolerance", type=float, help="PIMPLE "
+                    "viscosityTolerance, 0 < tol < 1: the outer loops of a "
+                    "step, at most --n-outer (>= 2), end once the grains' "
+                    "viscosity changes by less than tol from one loop to the "
+                    "next (alpha-weighted mean relative change); off by "
+                    "default (doc/pressureVelocityCoupling.md)")
     gn.add_argument("--n-correctors", type=int, help="PIMPLE pressure "
                     "correctors per outer loop (default 3, the thesis')")
     gn.add_argument("--n-alpha-corr", type=int, help="alpha (MULES) "

@@ -194,6 +194,14 @@ def _numerics(a, omega):
     check(a.n_outer >= 1, "--n-outer", ">= 1", a.n_outer)
     check(0 < a.outer_tolerance < 1, "--outer-tolerance", "0 < tol < 1",
           a.outer_tolerance)
+    if a.viscosity_tolerance is not None:
+        check(0 < a.viscosity_tolerance < 1, "--viscosity-tolerance",
+              "0 < tol < 1", a.viscosity_tolerance)
+        if a.n_outer < 2:
+            raise InputError(
+                "--viscosity-tolerance needs --n-outer >= 2, the most outer "
+                "loops per step (the %s preset has %d)"
+                % (a.preset, a.n_outer))
     check(a.n_correctors >= 1, "--n-correctors", ">= 1", a.n_correctors)
     check(a.n_alpha_corr >= 1, "--n-alpha-corr", ">= 1", a.n_alpha_corr)
     check(a.n_alpha_subcycles >= 1, "--n-alpha-subcycles", ">= 1",
@@ -210,6 +218,7 @@ def _numerics(a, omega):
     return dict(
         maxCo=a.max_co, maxAlphaCo=a.max_alpha_co, maxDeltaT=a.max_delta_t,
         nOuter=a.n_outer, outerTolerance=a.outer_tolerance,
+        viscosityTolerance=a.viscosity_tolerance,
         nCorrectors=a.n_correctors, nAlphaCorr=a.n_alpha_corr,
         nAlphaSubCycles=a.n_alpha_subcycles, mulesCorr=a.mules_corr,
         nLimiterIter=a.n_limiter_iter, pRelTol=a.p_rel_tol,

@@ -201,6 +201,13 @@ def _numerics(P):
     S["HYDROSTATICREFERENCE"] = P["hydrostaticReference"]
     S["BUOYANCYPOTENTIAL"] = P["buoyancyPotential"]
     S["NOUTER"] = str(P["nOuter"])
+    # PIMPLE viscosityTolerance (viscosityPimpleControl), only when given
+    S["VISCOSITYTOLERANCE"] = (
+        "" if P.get("viscosityTolerance") is None else
+        "\n\n    // The outer loops end once the grains' viscosity changes by"
+        "\n    // less than this from one loop to the next (alpha-weighted mean"
+        "\n    // relative change), at most nOuterCorrectors loops"
+        "\n    viscosityTolerance  %s;" % fmt(P["viscosityTolerance"]))
     # pressure reference on the axis: a point just off it (1e-4 D) and off
     # the z face planes, so that exactly one cell holds it (also in parallel)
     if lay == "full":

@@ -52,6 +52,10 @@ expectError --max-delta-t --max-delta-t 0
 expectError --n-outer --n-outer 0
 expectError --outer-tolerance --outer-tolerance 0
 expectError --outer-tolerance --outer-tolerance 1
+expectError --viscosity-tolerance --n-outer 10 --viscosity-tolerance 0
+expectError --viscosity-tolerance --n-outer 10 --viscosity-tolerance 1
+# the standard preset's single outer loop leaves nothing to end early
+expectError --viscosity-tolerance --viscosity-tolerance 0.03
 expectError --n-correctors --n-correctors 0
 expectError --n-alpha-corr --n-alpha-corr 0
 expectError --n-alpha-subcycles --n-alpha-subcycles 0
@@ -84,6 +88,21 @@ grep -q "max-delta-t 0.004 at rest.*verified up to 0.001" out.log \
     || fail "no warning for --max-delta-t 4e-3 at rest: $(cat out.log)"
 checkRange "maxDeltaT at rest when set (s)" "$(maxDeltaT restLarge)" 0.004 0.004
 echo "ok: --max-delta-t 4e-3 at rest warns: $(grep -m1 warning out.log)"
+
+# --viscosity-tolerance writes PIMPLE viscosityTolerance; without it the
+# entry is absent (pimpleControl's fixed outer loops)
+rm -rf viscous
+makeDrumCase --no-mesh --n-outer 10 --viscosity-tolerance 0.03 viscous > out.log 2>&1 \
+    || { cat out.log; fail "--viscosity-tolerance 0.03 failed"; }
+checkRange "viscosityTolerance" \
+    "$(foamDictionary -entry PIMPLE/viscosityTolerance -value viscous/system/fvSolution)" 0.03 0.03
+checkRange "nOuterCorrectors with viscosityTolerance" \
+    "$(foamDictionary -entry PIMPLE/nOuterCorrectors -value viscous/system/fvSolution)" 10 10
+if foamDictionary -entry PIMPLE/viscosityTolerance fast/system/fvSolution > /dev/null 2>&1
+then
+    fail "a case without --viscosity-tolerance has PIMPLE/viscosityTolerance"
+fi
+echo "ok: --viscosity-tolerance writes PIMPLE/viscosityTolerance, only when given"
 
 # Never overwrite an existing case
 mkdir existing
