@@ -172,7 +172,8 @@ def parser():
                     "(standard 4e-3, so that --max-co sets the step of the "
                     "rolling bed, and 1e-3 at rest, Omega = 0; thesis 1e-3). "
                     "The first avalanche from rest is first order in the "
-                    "step: for it use 5e-4 (doc/pressureVelocityCoupling.md)")
+                    "step: for it use --n-outer 40 --viscosity-tolerance "
+                    "1e-3, or 5e-4 (doc/pressureVelocityCoupling.md)")
     gn.add_argument("--n-outer", type=int, help="PIMPLE outer correctors; "
                     "with more than 1 the loop stops once the initial "
                     "residuals are below --outer-tolerance, or with "
