@@ -133,6 +133,11 @@ STEADY["block60-co0.25-gamg"] = ("solver", ["--n-across", "60", "--p-solver",
 # until the grains' viscosity has converged (viscosityPimpleControl)
 _GAMG60 = ["--n-across", "60", "--p-solver", "GAMG"]
 STEADY["block60-co0.5-gamg"] = ("time step", _GAMG60 + _STEP("0.5", "1e-2"))
+# between the two: the largest Courant number whose surface stays steady
+# at 10 rpm, where 0.5 (2.1 ms) turns the centre plane intermittent
+STEADY["block60-co0.3-gamg"] = ("time step", _GAMG60 + _STEP("0.3", "1e-2"))
+STEADY["block60-co0.35-gamg"] = ("time step", _GAMG60 + _STEP("0.35", "1e-2"))
+STEADY["block60-co0.4-gamg"] = ("time step", _GAMG60 + _STEP("0.4", "1e-2"))
 STEADY["block60-co0.5-vtol0.01"] = ("coupling", _GAMG60 + _STEP("0.5", "1e-2") +
                                     ["--n-outer", "10",
                                      "--viscosity-tolerance", "0.01"])
