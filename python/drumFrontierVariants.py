@@ -138,6 +138,10 @@ STEADY["block60-co0.5-gamg"] = ("time step", _GAMG60 + _STEP("0.5", "1e-2"))
 STEADY["block60-co0.3-gamg"] = ("time step", _GAMG60 + _STEP("0.3", "1e-2"))
 STEADY["block60-co0.35-gamg"] = ("time step", _GAMG60 + _STEP("0.35", "1e-2"))
 STEADY["block60-co0.4-gamg"] = ("time step", _GAMG60 + _STEP("0.4", "1e-2"))
+# the same step with alpha in two sub-cycles: is the 10 rpm surface's
+# intermittency at maxCo 0.5 the interface's transport?
+STEADY["block60-co0.5-sub2"] = ("loops", _GAMG60 + _STEP("0.5", "1e-2") +
+                                ["--n-alpha-subcycles", "2"])
 STEADY["block60-co0.5-vtol0.01"] = ("coupling", _GAMG60 + _STEP("0.5", "1e-2") +
                                     ["--n-outer", "10",
                                      "--viscosity-tolerance", "0.01"])
