@@ -142,6 +142,12 @@ STEADY["block60-co0.4-gamg"] = ("time step", _GAMG60 + _STEP("0.4", "1e-2"))
 # intermittency at maxCo 0.5 the interface's transport?
 STEADY["block60-co0.5-sub2"] = ("loops", _GAMG60 + _STEP("0.5", "1e-2") +
                                 ["--n-alpha-subcycles", "2"])
+# the same step with 2 outer loops of 1 pressure corrector each: the
+# viscosity (and alpha, momentum) updated once within the step at about
+# the cost of one loop of 3 correctors
+STEADY["block60-co0.5-outer2-corr1"] = ("loops", _GAMG60 + _STEP("0.5", "1e-2")
+                                        + ["--n-outer", "2",
+                                           "--n-correctors", "1"])
 STEADY["block60-co0.5-vtol0.01"] = ("coupling", _GAMG60 + _STEP("0.5", "1e-2") +
                                     ["--n-outer", "10",
                                      "--viscosity-tolerance", "0.01"])
