@@ -148,6 +148,10 @@ STEADY["block60-co0.5-sub2"] = ("loops", _GAMG60 + _STEP("0.5", "1e-2") +
 STEADY["block60-co0.5-outer2-corr1"] = ("loops", _GAMG60 + _STEP("0.5", "1e-2")
                                         + ["--n-outer", "2",
                                            "--n-correctors", "1"])
+# ... and one loop of 5 correctors: the pressure-velocity coupling
+# converged further with the viscosity still lagged
+STEADY["block60-co0.5-corr5"] = ("loops", _GAMG60 + _STEP("0.5", "1e-2") +
+                                 ["--n-correctors", "5"])
 STEADY["block60-co0.5-vtol0.01"] = ("coupling", _GAMG60 + _STEP("0.5", "1e-2") +
                                     ["--n-outer", "10",
                                      "--viscosity-tolerance", "0.01"])
