@@ -155,6 +155,11 @@ STEADY["block60-co0.5-corr5"] = ("loops", _GAMG60 + _STEP("0.5", "1e-2") +
 STEADY["block60-co0.5-vtol0.01"] = ("coupling", _GAMG60 + _STEP("0.5", "1e-2") +
                                     ["--n-outer", "10",
                                      "--viscosity-tolerance", "0.01"])
+# looser tolerances: fewer steps with a second loop
+for _tol in ("0.02", "0.03", "0.05"):
+    STEADY["block60-co0.5-vtol" + _tol] = (
+        "coupling", _GAMG60 + _STEP("0.5", "1e-2") +
+        ["--n-outer", "10", "--viscosity-tolerance", _tol])
 # the reference's own lag of the viscosity: block80 with the same loops
 STEADY["block80-vtol0.01"] = ("reference", STEADY["block80"][1] +
                               ["--n-outer", "10",
