@@ -135,6 +135,9 @@ _GAMG60 = ["--n-across", "60", "--p-solver", "GAMG"]
 STEADY["block60-co0.5-gamg"] = ("time step", _GAMG60 + _STEP("0.5", "1e-2"))
 # between the two: the largest Courant number whose surface stays steady
 # at 10 rpm, where 0.5 (2.1 ms) turns the centre plane intermittent
+# below the default: does the default's step still hold the centre plane
+# faster than 10 rpm?
+STEADY["block60-co0.18-gamg"] = ("time step", _GAMG60 + _STEP("0.18", "4e-3"))
 STEADY["block60-co0.3-gamg"] = ("time step", _GAMG60 + _STEP("0.3", "1e-2"))
 STEADY["block60-co0.35-gamg"] = ("time step", _GAMG60 + _STEP("0.35", "1e-2"))
 STEADY["block60-co0.4-gamg"] = ("time step", _GAMG60 + _STEP("0.4", "1e-2"))
