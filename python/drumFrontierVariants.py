@@ -129,44 +129,33 @@ STEADY = dict((name, (group, opts + _PCG))
               for name, (group, opts) in STEADY_PCG.items())
 STEADY["block60-co0.25-gamg"] = ("solver", ["--n-across", "60", "--p-solver",
                                             "GAMG"] + _STEP("0.25", "4e-3"))
-# the candidate default of #15: twice the Courant number, with outer loops
-# until the grains' viscosity has converged (viscosityPimpleControl)
+# Candidates for a new default (#15), GAMG on 60 across. The Courant
+# number with one loop: 0.5 holds 5 rpm and turns the 10 rpm centre plane
+# intermittent; 0.3-0.4 look for the largest that holds 10 rpm; 0.18 (under
+# the default's cap) asks whether the default's step holds faster than that
 _GAMG60 = ["--n-across", "60", "--p-solver", "GAMG"]
-STEADY["block60-co0.5-gamg"] = ("time step", _GAMG60 + _STEP("0.5", "1e-2"))
-# between the two: the largest Courant number whose surface stays steady
-# at 10 rpm, where 0.5 (2.1 ms) turns the centre plane intermittent
-# below the default: does the default's step still hold the centre plane
-# faster than 10 rpm?
+for _co in ("0.3", "0.35", "0.4", "0.5"):
+    STEADY["block60-co%s-gamg" % _co] = ("time step",
+                                         _GAMG60 + _STEP(_co, "1e-2"))
 STEADY["block60-co0.18-gamg"] = ("time step", _GAMG60 + _STEP("0.18", "4e-3"))
-STEADY["block60-co0.3-gamg"] = ("time step", _GAMG60 + _STEP("0.3", "1e-2"))
-STEADY["block60-co0.35-gamg"] = ("time step", _GAMG60 + _STEP("0.35", "1e-2"))
-STEADY["block60-co0.4-gamg"] = ("time step", _GAMG60 + _STEP("0.4", "1e-2"))
-# the same step with alpha in two sub-cycles: is the 10 rpm surface's
-# intermittency at maxCo 0.5 the interface's transport?
-STEADY["block60-co0.5-sub2"] = ("loops", _GAMG60 + _STEP("0.5", "1e-2") +
-                                ["--n-alpha-subcycles", "2"])
-# the same step with 2 outer loops of 1 pressure corrector each: the
-# viscosity (and alpha, momentum) updated once within the step at about
-# the cost of one loop of 3 correctors
-STEADY["block60-co0.5-outer2-corr1"] = ("loops", _GAMG60 + _STEP("0.5", "1e-2")
-                                        + ["--n-outer", "2",
-                                           "--n-correctors", "1"])
-# ... and one loop of 5 correctors: the pressure-velocity coupling
-# converged further with the viscosity still lagged
-STEADY["block60-co0.5-corr5"] = ("loops", _GAMG60 + _STEP("0.5", "1e-2") +
-                                 ["--n-correctors", "5"])
-STEADY["block60-co0.5-vtol0.01"] = ("coupling", _GAMG60 + _STEP("0.5", "1e-2") +
-                                    ["--n-outer", "10",
-                                     "--viscosity-tolerance", "0.01"])
-# looser tolerances: fewer steps with a second loop
-for _tol in ("0.02", "0.03", "0.05"):
-    STEADY["block60-co0.5-vtol" + _tol] = (
-        "coupling", _GAMG60 + _STEP("0.5", "1e-2") +
-        ["--n-outer", "10", "--viscosity-tolerance", _tol])
+# maxCo 0.5 with more work per step: which part holds the 10 rpm surface?
+# Alpha in 2 sub-cycles (the interface's transport); 2 outer loops of 1
+# corrector (alpha, the viscosity and the momentum matrix once more, about
+# the pressure work of one loop of 3 correctors); one loop of 5 correctors
+# (the pressure-velocity coupling further, the viscosity still lagged);
+# outer loops until the grains' viscosity has converged
+# (viscosityPimpleControl, at most 10 loops)
+_CO05 = _GAMG60 + _STEP("0.5", "1e-2")
+STEADY["block60-co0.5-sub2"] = ("loops", _CO05 + ["--n-alpha-subcycles", "2"])
+STEADY["block60-co0.5-outer2-corr1"] = ("loops", _CO05 + [
+    "--n-outer", "2", "--n-correctors", "1"])
+STEADY["block60-co0.5-corr5"] = ("loops", _CO05 + ["--n-correctors", "5"])
+_VTOL = lambda tol: ["--n-outer", "10", "--viscosity-tolerance", tol]
+for _tol in ("0.01", "0.02", "0.03", "0.05"):
+    STEADY["block60-co0.5-vtol" + _tol] = ("coupling", _CO05 + _VTOL(_tol))
 # the reference's own lag of the viscosity: block80 with the same loops
-STEADY["block80-vtol0.01"] = ("reference", STEADY["block80"][1] +
-                              ["--n-outer", "10",
-                               "--viscosity-tolerance", "0.01"])
+STEADY["block80-vtol0.01"] = ("reference",
+                              STEADY["block80"][1] + _VTOL("0.01"))
 
 QUICK = {
     "reference": ("reference", ["--2d", "--n-across", "30", "--preset",
