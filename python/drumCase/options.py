@@ -164,10 +164,11 @@ def parser():
                     "iterations); the options below override single "
                     "settings (default standard)")
     gn.add_argument("--max-co", type=float, help="maximum Courant number "
-                    "(standard 0.25; thesis 0.5). Above 0.3 with one outer "
-                    "loop, faster than the 0.5 m drum's 5 rpm (Froude "
-                    "number), it warns: at 10 rpm the centre plane's "
-                    "surface turns intermittent from 0.35 on")
+                    "(standard 0.25; thesis 0.5). Above 0.3 under a cap "
+                    "above 1e-3 s, faster than the 0.5 m drum's 5 rpm "
+                    "(Froude number) and without --viscosity-tolerance <= "
+                    "0.01, it warns: at 10 rpm the centre plane's surface "
+                    "turns intermittent from 0.35 on")
     gn.add_argument("--max-alpha-co", type=float, help="maximum interface "
                     "Courant number (default: --max-co)")
     gn.add_argument("--max-delta-t", type=float, help="maximum time step [s] "

@@ -18,16 +18,19 @@ REST_MAX_DELTA_T = 1e-3
 
 G = 9.81
 
-# A one-loop step (one outer loop, or a viscosity tolerance above 0.01,
-# which ends nearly every step after the first loop) verified only up to
-# maxCo 0.3 above the Froude number of the thesis drum at 5 rpm (D 0.5 m):
-# on its 60-across half drum at 10 rpm the centre plane's surface turned
-# intermittent from maxCo 0.35 on (theta 1.9-7 deg low), and at 7.5 rpm
-# maxCo 0.5 put theta 1.2-2.5 deg below the default's; at 5 rpm maxCo 0.5
-# holds (bench/drumFrontier/README.md, "The Courant number between 0.25
-# and 0.5")
+# A step above maxCo 0.3 and above a 1e-3 s cap is verified only up to the
+# Froude number of the thesis drum at 5 rpm (D 0.5 m), unless the grains'
+# viscosity converges within it (viscosity tolerance <= 0.01): on its
+# 60-across half drum at 10 rpm the centre plane's surface turned
+# intermittent from maxCo 0.35 on with one loop (theta 1.9-7 deg low), and
+# at maxCo 0.5 with 2 fixed outer loops, 5 correctors, 2 alpha sub-cycles
+# or tolerances 0.02-0.05 too; at 7.5 rpm maxCo 0.5 put theta 1.2-2.5 deg
+# below the default's. Under a 1e-3 s cap 10 rpm held (block60-dt1e-3), and
+# at 5 rpm maxCo 0.5 holds (bench/drumFrontier/README.md, "The Courant
+# number between 0.25 and 0.5")
 LARGE_STEP_MAX_CO = 0.3
 LARGE_STEP_MAX_FR = (5 * 2 * math.pi / 60) ** 2 * 0.25 / G
+LARGE_STEP_SAFE_DELTA_T = 1e-3
 LARGE_STEP_VISCOSITY_TOLERANCE = 0.01
 
 # Rolling-regime bounds on the Froude number Fr = Omega^2 R / g used for the
@@ -163,8 +166,8 @@ def _walls(a):
 def _numerics(a, omega, Fr):
     """The O-grid's and polyDualMesh's shape options, then the numerical
     settings: the preset's where no option is given (set in a), checked;
-    the step cap at rest; a warning for a one-loop step above maxCo 0.3
-    faster than the thesis drum's 5 rpm."""
+    the step cap at rest; a warning for a step above maxCo 0.3 faster than
+    the thesis drum's 5 rpm whose viscosity is not converged."""
     check(a.n_across >= MIN_CELLS_ACROSS, "--n-across",
           ">= %d cells across the diameter" % MIN_CELLS_ACROSS, a.n_across)
     check(0.1 <= a.inner_ratio <= 0.9, "--inner-ratio", "0.1 .. 0.9",
@@ -215,20 +218,22 @@ def _numerics(a, omega, Fr):
                 "--viscosity-tolerance needs --n-outer >= 2, the most outer "
                 "loops per step (the %s preset has %d)"
                 % (a.preset, a.n_outer))
-    one_loop = a.n_outer == 1 or (
+    viscosity_converged = (
         a.viscosity_tolerance is not None
-        and a.viscosity_tolerance > LARGE_STEP_VISCOSITY_TOLERANCE)
-    if one_loop and a.max_co > LARGE_STEP_MAX_CO and Fr > LARGE_STEP_MAX_FR:
-        warn("--max-co %g with %s at Fr = %.3g: a step of one outer loop is "
-             "verified only up to maxCo %g above Fr = %.3g (the 0.5 m drum "
-             "at 5 rpm); at 10 rpm the centre plane's surface turned "
-             "intermittent from maxCo 0.35 on (bench/drumFrontier). Keep "
-             "--max-co <= %g, or converge the viscosity within the step "
-             "(--n-outer 10 --viscosity-tolerance %g)"
-             % (a.max_co, "one outer loop" if a.n_outer == 1 else
-                "--viscosity-tolerance %g" % a.viscosity_tolerance,
-                Fr, LARGE_STEP_MAX_CO, LARGE_STEP_MAX_FR, LARGE_STEP_MAX_CO,
-                LARGE_STEP_VISCOSITY_TOLERANCE))
+        and a.viscosity_tolerance <= LARGE_STEP_VISCOSITY_TOLERANCE)
+    if (a.max_co > LARGE_STEP_MAX_CO and Fr > LARGE_STEP_MAX_FR
+            and a.max_delta_t > LARGE_STEP_SAFE_DELTA_T
+            and not viscosity_converged):
+        warn("--max-co %g under --max-delta-t %g at Fr = %.3g: a step whose "
+             "viscosity is not converged is verified only up to maxCo %g "
+             "above Fr = %.3g (the 0.5 m drum at 5 rpm); at 10 rpm the "
+             "centre plane's surface turned intermittent from maxCo 0.35 on "
+             "(bench/drumFrontier). Keep --max-co <= %g or --max-delta-t <= "
+             "%g, or converge the viscosity within the step (--n-outer 10 "
+             "--viscosity-tolerance %g)"
+             % (a.max_co, a.max_delta_t, Fr, LARGE_STEP_MAX_CO,
+                LARGE_STEP_MAX_FR, LARGE_STEP_MAX_CO,
+                LARGE_STEP_SAFE_DELTA_T, LARGE_STEP_VISCOSITY_TOLERANCE))
     check(a.n_correctors >= 1, "--n-correctors", ">= 1", a.n_correctors)
     check(a.n_alpha_corr >= 1, "--n-alpha-corr", ">= 1", a.n_alpha_corr)
     check(a.n_alpha_subcycles >= 1, "--n-alpha-subcycles", ">= 1",

@@ -72,14 +72,17 @@ makeDrumCase --no-mesh --rpm 30 fast > out.log 2>&1 || { cat out.log; fail "--rp
 grep -q "Fr = .*outside the rolling regime" out.log || fail "no Froude-number warning for 30 rpm"
 echo "ok: --rpm 30 warns: $(grep -m1 warning out.log)"
 
-# A one-loop step above maxCo 0.3 warns above the Froude number of 5 rpm in
-# the 0.5 m drum (10 rpm: the surface turns intermittent from maxCo 0.35 on,
-# bench/drumFrontier), also with a viscosity tolerance that ends nearly every
-# step after one loop; not at 5 rpm, at maxCo 0.3, or with the viscosity
-# converged within the step (tolerance 0.01)
-largeStep="one outer loop is verified only up to maxCo 0.3"
+# A step above maxCo 0.3 and a 1e-3 s cap warns above the Froude number of
+# 5 rpm in the 0.5 m drum (10 rpm: the surface turns intermittent from maxCo
+# 0.35 on, bench/drumFrontier), with one loop, 2 fixed loops or a viscosity
+# tolerance that ends nearly every step after one loop, in any drum size
+# (by Fr); not at 5 rpm, at maxCo 0.3, under the 1e-3 s cap (the thesis
+# preset's), or with the viscosity converged within the step (0.01)
+largeStep="viscosity is not converged is verified only up to maxCo 0.3"
 for args in "--rpm 10 --max-co 0.5" "--rpm 7.5 --max-co 0.35" \
-    "--rpm 10 --max-co 0.5 --n-outer 10 --viscosity-tolerance 0.02"
+    "--rpm 10 --max-co 0.5 --n-outer 2" "--2d --rpm 10 --max-co 0.5" \
+    "--rpm 10 --max-co 0.5 --n-outer 10 --viscosity-tolerance 0.02" \
+    "--D 1 --Fr 0.02 --max-co 0.4"
 do
     rm -rf step
     makeDrumCase --no-mesh $args step > out.log 2>&1 || { cat out.log; fail "$args failed"; }
@@ -87,13 +90,14 @@ do
 done
 for args in "--rpm 5 --max-co 0.5" "--rpm 10 --max-co 0.3" \
     "--rpm 10 --max-co 0.5 --n-outer 10 --viscosity-tolerance 0.01" \
-    "--rpm 10 --preset thesis"
+    "--rpm 10 --max-co 0.5 --max-delta-t 1e-3" "--rpm 10 --preset thesis" \
+    "--D 1 --Fr 0.005 --max-co 0.5"
 do
     rm -rf step
     makeDrumCase --no-mesh $args step > out.log 2>&1 || { cat out.log; fail "$args failed"; }
     grep -q "$largeStep" out.log && fail "$args warned: $(grep warning out.log)"
 done
-echo "ok: a one-loop step above maxCo 0.3 faster than 5 rpm warns"
+echo "ok: a step above maxCo 0.3 with its viscosity not converged warns faster than 5 rpm"
 
 # The step: maxCo 0.25 under a 4e-3 s cap rotating, 1e-3 s at rest, where a
 # larger cap set by hand warns
